@@ -1,0 +1,79 @@
+cmake_minimum_required(VERSION 3.22)
+project(Skate VERSION 0.1.0 LANGUAGES CXX
+        DESCRIPTION "Force-controlled quadrupeds on skates: plugins, DDS, Bullet")
+
+# ---- options -------------------------------------------------------------------------------
+option(SKATE_WERROR "Treat warnings as errors (on in CI)" OFF)
+option(SKATE_BUILD_TESTS "Build the tests" ON)
+option(SKATE_BUILD_BENCHMARKS "Build the benchmarks in bench/" ON)
+option(SKATE_BUILD_TOOLS "Build the skate command-line front end" ON)
+option(SKATE_USE_CCACHE "Use ccache when it is found" ON)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE RelWithDebInfo CACHE STRING "Build type" FORCE)
+endif()
+
+if(SKATE_USE_CCACHE)
+  find_program(SKATE_CCACHE ccache)
+  if(SKATE_CCACHE)
+    set(CMAKE_CXX_COMPILER_LAUNCHER ${SKATE_CCACHE})
+  endif()
+endif()
+
+include(GNUInstallDirs)
+# The build tree mirrors the install prefix (bin/, lib/, lib/skate/plugins/) so that the
+# executables find their plugins relative to themselves in both.
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/${CMAKE_INSTALL_BINDIR})
+set(CMAKE_LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR})
+set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR})
+set(SKATE_PLUGIN_INSTALL_DIR ${CMAKE_INSTALL_LIBDIR}/skate/plugins)
+set(SKATE_PLUGIN_OUTPUT_DIR ${PROJECT_BINARY_DIR}/${SKATE_PLUGIN_INSTALL_DIR})
+set(SKATE_DATA_INSTALL_DIR ${CMAKE_INSTALL_DATADIR}/skate)
+# Installed binaries find lib/ relative to themselves: the prefix is relocatable.
+set(CMAKE_INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR};$ORIGIN/../..")
+set(CMAKE_BUILD_RPATH_USE_ORIGIN ON)
+
+list(APPEND CMAKE_MODULE_PATH ${PROJECT_SOURCE_DIR}/cmake)
+include(SkateWarnings)
+include(SkatePlugin)
+
+# ---- dependencies (all Debian packages; scripts/install-deps.sh installs them) -------------
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(tinyxml2 REQUIRED)
+find_package(urdfdom REQUIRED)
+
+# ---- parts ---------------------------------------------------------------------------------
+add_subdirectory(core)
+add_subdirectory(plugins)
+if(SKATE_BUILD_TOOLS)
+  add_subdirectory(tools)
+endif()
+if(SKATE_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(SKATE_BUILD_BENCHMARKS)
+  add_subdirectory(bench)
+endif()
+
+install(DIRECTORY configs/ DESTINATION ${SKATE_DATA_INSTALL_DIR}/configs)
+
+# ---- package export for find_package(Skate) -------------------------------------------------
+include(CMakePackageConfigHelpers)
+set(SKATE_CMAKE_INSTALL_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/Skate)
+install(EXPORT SkateTargets NAMESPACE skate:: DESTINATION ${SKATE_CMAKE_INSTALL_DIR})
+configure_package_config_file(cmake/SkateConfig.cmake.in
+  ${PROJECT_BINARY_DIR}/SkateConfig.cmake
+  INSTALL_DESTINATION ${SKATE_CMAKE_INSTALL_DIR}
+  PATH_VARS SKATE_PLUGIN_INSTALL_DIR SKATE_DATA_INSTALL_DIR)
+write_basic_package_version_file(${PROJECT_BINARY_DIR}/SkateConfigVersion.cmake
+  COMPATIBILITY SameMinorVersion)
+install(FILES ${PROJECT_BINARY_DIR}/SkateConfig.cmake
+              ${PROJECT_BINARY_DIR}/SkateConfigVersion.cmake
+              cmake/SkatePlugin.cmake
+        DESTINATION ${SKATE_CMAKE_INSTALL_DIR})

@@ -1,0 +1,76 @@
+#pragma once
+// Skate model plugin: what touches the ground at the end of a leg. One model serves both sides:
+// the controller asks it for the contact point, the glide direction and the QP constraint rows;
+// the simulator asks it for a Bullet-free geometry description and builds colliders from it.
+
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+
+#include "skate/plugin/plugin.h"
+#include "skate/types.h"
+
+namespace skate {
+
+// One rigid primitive of a skate, posed in the foot frame F.
+struct SkatePrimitive {
+  enum class Kind {
+    kWheel,   // cylinder about its local y axis, on a passive (unactuated) axle
+    kBlade,   // ice blade: an arc of radius `radius` in its local x-z plane, long along x
+    kClaw,    // push claw, rigid with the foot; touches ground only when the leg is moved back
+    kSphere,  // point foot
+    kMount,   // the skate's frame: rigid mass on the foot, no collider
+  };
+  Kind kind{Kind::kSphere};
+  std::string name;
+  Eigen::Isometry3d X_FP{Eigen::Isometry3d::Identity()};  // pose of the primitive in F
+  double radius{0.0};                              // m: wheel, blade arc, claw tip or sphere radius
+  double width{0.0};                               // m: wheel width, blade thickness
+  double length{0.0};                              // m: blade length
+  double mass{0.0};                                // kg
+  Eigen::Vector3d I_P_P{Eigen::Vector3d::Zero()};  // principal inertia about P's axes, kg·m²
+  double friction{0.8};                            // Coulomb coefficient
+  // Friction scaling along P's x, y, z (a blade glides along x): (1,1,1) = isotropic.
+  Eigen::Vector3d anisotropic_friction{Eigen::Vector3d::Ones()};
+  double rolling_resistance{0.0};  // wheel rolling-resistance coefficient c_rr (force/normal)
+};
+
+struct SkateGeometry {
+  std::string model_name;
+  std::vector<SkatePrimitive> primitives;
+  double TotalMass() const;
+};
+
+// The terrain-aligned frame T at a contact: x glide direction, y lateral, z terrain normal.
+struct ContactFrame {
+  Eigen::Vector3d p_IWi_I{Eigen::Vector3d::Zero()};   // contact point
+  Eigen::Matrix3d R_IT{Eigen::Matrix3d::Identity()};  // columns: glide, lateral, normal in I
+};
+
+class SKATE_API SkateModel : public Plugin {
+ public:
+  static constexpr const char* kInterfaceName = "skate::SkateModel";
+  static constexpr unsigned kInterfaceVersion = 1;
+  ~SkateModel() override;
+
+  // Bullet-free description for the simulator (configure-time; may allocate).
+  virtual const SkateGeometry& Geometry() const = 0;
+
+  // The contact point for foot pose X_IF (lowest point of the rolling/gliding shape along the
+  // terrain normal) and the contact frame, whose x is the torso's forward axis x_B projected on
+  // the terrain. Real-time safe.
+  virtual ContactFrame ComputeContact(const Eigen::Isometry3d& X_IF, const Eigen::Matrix3d& R_IB,
+                                      const TerrainPlane& terrain, LegPhase phase) const = 0;
+
+  // Linear constraints on this leg's contact force λ (expressed in C) for a phase.
+  // R_CT is the contact frame in C. Real-time safe.
+  virtual void ComputeConstraintRows(LegPhase phase, const Eigen::Matrix3d& R_CT,
+                                     ContactConstraintRows* rows) const = 0;
+
+  // True when the skate cannot transmit force along its glide direction in `phase`.
+  virtual bool GlidesIn(LegPhase phase) const = 0;
+};
+
+}  // namespace skate

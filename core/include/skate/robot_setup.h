@@ -1,0 +1,39 @@
+#pragma once
+// Loads and configures what a robot config names: the skate model first (its geometry puts
+// the skates' mass on the robot), then the robot model, then estimator, planner, controller.
+// The simulator asks for the skate only; the host for everything.
+
+#include <memory>
+
+#include "skate/config/robot_config.h"
+#include "skate/export.h"
+#include "skate/model/robot_model.h"
+#include "skate/plugin/motion_controller.h"
+#include "skate/plugin/motion_planner.h"
+#include "skate/plugin/plugin_loader.h"
+#include "skate/plugin/skate_model.h"
+#include "skate/plugin/state_estimator.h"
+
+namespace skate {
+
+struct ConfiguredRobot {
+  RobotConfig config;
+  // Declared before the plugins, so the plugins (which keep a pointer to it) die first.
+  std::unique_ptr<RobotModel> model;
+  PluginHandle<SkateModel> skate;
+  PluginHandle<StateEstimator> estimator;
+  PluginHandle<MotionPlanner> planner;
+  PluginHandle<MotionController> controller;
+};
+
+enum class RobotParts { kSkateOnly, kAll };
+
+// The skate geometry's primitives as masses on every leg's foot frame.
+SKATE_API std::vector<FrameMass> SkateMasses(const SkateGeometry& geometry,
+                                             const std::vector<LegConfig>& legs);
+
+// Throws ConfigError or PluginError naming the element, file and line.
+SKATE_API ConfiguredRobot ConfigureRobot(const RobotConfig& config, PluginLoader& loader,
+                                         RobotParts parts);
+
+}  // namespace skate

@@ -1,0 +1,377 @@
+#include "skate/model/robot_model.h"
+
+#include <urdf_parser/urdf_parser.h>
+
+#include <tinyxml2.h>
+#include <algorithm>
+#include <map>
+
+#include "skate/config/config_error.h"
+#include "skate/config/robot_config.h"
+#include "skate/math/so3.h"
+
+namespace skate {
+namespace {
+
+Eigen::Isometry3d ToIsometry(const urdf::Pose& pose) {
+  double x, y, z, w;
+  pose.rotation.getQuaternion(x, y, z, w);
+  Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
+  X.linear() = Eigen::Quaterniond(w, x, y, z).normalized().toRotationMatrix();
+  X.translation() = Eigen::Vector3d(pose.position.x, pose.position.y, pose.position.z);
+  return X;
+}
+
+// Adds a rigid mass (COM p_BS, inertia I_S about the COM, both in B) to a body.
+void AddMass(RobotBody* body, double mass, const Eigen::Vector3d& p_BS,
+             const Eigen::Matrix3d& I_S) {
+  if (mass <= 0.0) return;
+  const double m_total = body->mass + mass;
+  const Eigen::Vector3d com = (body->mass * body->p_BkS_Bk + mass * p_BS) / m_total;
+  auto shifted = [&com](double m, const Eigen::Vector3d& p, const Eigen::Matrix3d& I) {
+    const Eigen::Vector3d d = p - com;  // parallel-axis theorem
+    return Eigen::Matrix3d(I +
+                           m * (d.squaredNorm() * Eigen::Matrix3d::Identity() - d * d.transpose()));
+  };
+  body->I_S_Bk = shifted(body->mass, body->p_BkS_Bk, body->I_S_Bk) + shifted(mass, p_BS, I_S);
+  body->p_BkS_Bk = com;
+  body->mass = m_total;
+}
+
+struct TempJoint {
+  urdf::JointConstSharedPtr urdf;
+  int parent_temp_body;  // temp body index of the parent (0 = base)
+  Eigen::Isometry3d X_PJ;
+};
+
+}  // namespace
+
+RobotModel RobotModel::FromUrdf(const std::string& file, const std::vector<LegConfig>& legs,
+                                const std::vector<FrameMass>& extra_masses) {
+  // tinyxml2 first, for a line number on malformed XML (urdfdom only logs).
+  {
+    tinyxml2::XMLDocument doc;
+    if (doc.LoadFile(file.c_str()) != tinyxml2::XML_SUCCESS) {
+      throw ConfigError(file, doc.ErrorLineNum(), "",
+                        std::string("cannot read URDF: ") + (doc.ErrorStr() ? doc.ErrorStr() : ""));
+    }
+  }
+  const urdf::ModelInterfaceSharedPtr urdf_model = urdf::parseURDFFile(file);
+  if (!urdf_model) {
+    throw ConfigError(file, 0, "<robot>",
+                      "not a valid URDF (urdfdom rejected it; run check_urdf for details)");
+  }
+  const urdf::LinkConstSharedPtr root = urdf_model->getRoot();
+  if (!root) throw ConfigError(file, 0, "<robot>", "URDF has no root link");
+
+  RobotModel model;
+  model.name_ = urdf_model->getName();
+
+  // Pass 1: walk the tree from the root (the floating base); fixed joints merge into their
+  // parent body, revolute/continuous joints start a body (temporary indices, DFS order).
+  struct LinkPlace {
+    int temp_body;
+    Eigen::Isometry3d X_BL;
+  };
+  std::map<std::string, LinkPlace> place;
+  std::vector<TempJoint> temp_joints;
+  std::vector<RobotBody> temp_bodies(1);
+  temp_bodies[0].link = root->name;
+  std::vector<urdf::LinkConstSharedPtr> stack{root};
+  place[root->name] = {0, Eigen::Isometry3d::Identity()};
+  while (!stack.empty()) {
+    const urdf::LinkConstSharedPtr link = stack.back();
+    stack.pop_back();
+    const LinkPlace lp = place.at(link->name);
+    if (link->inertial) {
+      const Eigen::Isometry3d X_BIn = lp.X_BL * ToIsometry(link->inertial->origin);
+      Eigen::Matrix3d I;
+      const auto& in = *link->inertial;
+      I << in.ixx, in.ixy, in.ixz, in.ixy, in.iyy, in.iyz, in.ixz, in.iyz, in.izz;
+      AddMass(&temp_bodies[lp.temp_body], in.mass, X_BIn.translation(),
+              X_BIn.linear() * I * X_BIn.linear().transpose());
+    }
+    model.frames_.push_back({link->name, lp.temp_body, lp.X_BL});
+    for (const urdf::JointSharedPtr& joint : link->child_joints) {
+      const urdf::LinkConstSharedPtr child = urdf_model->getLink(joint->child_link_name);
+      const Eigen::Isometry3d X_BJ = lp.X_BL * ToIsometry(joint->parent_to_joint_origin_transform);
+      switch (joint->type) {
+        case urdf::Joint::FIXED:
+          place[child->name] = {lp.temp_body, X_BJ};
+          break;
+        case urdf::Joint::REVOLUTE:
+        case urdf::Joint::CONTINUOUS: {
+          temp_joints.push_back({joint, lp.temp_body, X_BJ});
+          temp_bodies.emplace_back();
+          temp_bodies.back().link = child->name;
+          place[child->name] = {static_cast<int>(temp_bodies.size()) - 1,
+                                Eigen::Isometry3d::Identity()};
+          break;
+        }
+        default:
+          throw ConfigError(file, 0, "<joint name=\"" + joint->name + "\">",
+                            "unsupported joint type: expected revolute, continuous or fixed");
+      }
+      stack.push_back(child);
+    }
+  }
+
+  // Pass 2: order joints leg by leg, hip to foot (the order of every joint vector).
+  auto find_frame = [&model](const std::string& name) {
+    for (size_t i = 0; i < model.frames_.size(); ++i) {
+      if (model.frames_[i].name == name) return static_cast<int>(i);
+    }
+    return -1;
+  };
+  std::vector<int> new_index(temp_joints.size(), -1);
+  std::vector<int> order;
+  std::vector<std::vector<int>> leg_temp_joints;
+  for (const LegConfig& leg : legs) {
+    const int f = find_frame(leg.foot_frame);
+    if (f < 0) {
+      throw ConfigError(
+          file, 0, "",
+          "leg '" + leg.name + "': foot frame '" + leg.foot_frame + "' is not a link of the URDF");
+    }
+    std::vector<int> chain;
+    for (int b = model.frames_[f].body; b != 0; b = temp_joints[b - 1].parent_temp_body) {
+      chain.push_back(b - 1);
+    }
+    std::reverse(chain.begin(), chain.end());
+    if (chain.empty()) {
+      throw ConfigError(file, 0, "",
+                        "leg '" + leg.name + "': foot frame '" + leg.foot_frame +
+                            "' is rigidly attached to the base");
+    }
+    if (static_cast<int>(chain.size()) > kMaxLegJoints) {
+      throw ConfigError(file, 0, "",
+                        "leg '" + leg.name + "' has " + std::to_string(chain.size()) +
+                            " joints; at most " + std::to_string(kMaxLegJoints) + " are supported");
+    }
+    if (leg.nominal_joint_positions.size() != static_cast<Eigen::Index>(chain.size())) {
+      throw ConfigError(
+          file, 0, "",
+          "leg '" + leg.name + "' has " + std::to_string(chain.size()) +
+              " joints from the base to '" + leg.foot_frame + "', but the config gives " +
+              std::to_string(leg.nominal_joint_positions.size()) + " nominal joint positions");
+    }
+    for (int t : chain) {
+      if (new_index[t] >= 0) {
+        throw ConfigError(file, 0, "",
+                          "joint '" + temp_joints[t].urdf->name + "' belongs to more than one leg");
+      }
+      new_index[t] = static_cast<int>(order.size());
+      order.push_back(t);
+    }
+    leg_temp_joints.push_back(chain);
+  }
+  for (size_t t = 0; t < temp_joints.size(); ++t) {
+    if (new_index[t] < 0) {
+      throw ConfigError(file, 0, "<joint name=\"" + temp_joints[t].urdf->name + "\">",
+                        "movable joint is on no leg's chain from the base to its foot frame");
+    }
+  }
+
+  // Build the final arrays (body index = joint index + 1).
+  auto new_body = [&new_index](int temp_body) {
+    return temp_body == 0 ? 0 : new_index[temp_body - 1] + 1;
+  };
+  model.bodies_.resize(temp_bodies.size());
+  model.bodies_[0] = temp_bodies[0];
+  for (size_t j = 0; j < order.size(); ++j) {
+    const TempJoint& tj = temp_joints[order[j]];
+    RobotJoint joint;
+    joint.name = tj.urdf->name;
+    joint.body = static_cast<int>(j) + 1;
+    joint.parent = new_body(tj.parent_temp_body);
+    if (joint.parent >= joint.body) {
+      throw ConfigError(file, 0, "<joint name=\"" + joint.name + "\">",
+                        "its parent joint comes later in the leg order");
+    }
+    joint.X_PJ = tj.X_PJ;
+    const auto& a = tj.urdf->axis;
+    joint.axis_J = Eigen::Vector3d(a.x, a.y, a.z);
+    if (joint.axis_J.norm() < 1e-9) {
+      throw ConfigError(file, 0, "<joint name=\"" + joint.name + "\">", "axis has zero length");
+    }
+    joint.axis_J.normalize();
+    if (tj.urdf->limits) {
+      if (tj.urdf->type == urdf::Joint::REVOLUTE) {
+        joint.lower = tj.urdf->limits->lower;
+        joint.upper = tj.urdf->limits->upper;
+      }
+      joint.effort = tj.urdf->limits->effort;
+      joint.velocity = tj.urdf->limits->velocity;
+    }
+    if (joint.effort <= 0.0 || joint.velocity <= 0.0) {
+      throw ConfigError(file, 0, "<joint name=\"" + joint.name + "\">",
+                        "expected <limit effort=\"...\" velocity=\"...\"> with positive values "
+                        "(the actuator's torque and speed limits)");
+    }
+    if (tj.urdf->dynamics) joint.damping = tj.urdf->dynamics->damping;
+    model.joints_.push_back(joint);
+    model.bodies_[joint.body] = temp_bodies[order[j] + 1];
+  }
+  for (RobotFrame& f : model.frames_) f.body = new_body(f.body);
+
+  for (size_t l = 0; l < legs.size(); ++l) {
+    RobotLeg leg;
+    leg.name = legs[l].name;
+    for (int t : leg_temp_joints[l]) leg.joints.push_back(new_index[t]);
+    leg.foot_frame = find_frame(legs[l].foot_frame);
+    leg.nominal_q = legs[l].nominal_joint_positions;
+    if (model.joints_[leg.joints.front()].parent != 0) {
+      throw ConfigError(file, 0, "", "leg '" + leg.name + "': its first joint is not on the base");
+    }
+    model.legs_.push_back(std::move(leg));
+  }
+
+  for (const FrameMass& m : extra_masses) {
+    const int f = find_frame(m.frame);
+    if (f < 0)
+      throw ConfigError(file, 0, "", "cannot mount a mass on unknown frame '" + m.frame + "'");
+    const RobotFrame& frame = model.frames_[f];
+    const Eigen::Matrix3d& R = frame.X_BkF.linear();
+    AddMass(&model.bodies_[frame.body], m.mass, frame.X_BkF * m.p_FS_F,
+            R * m.I_S_F * R.transpose());
+  }
+  for (const RobotBody& b : model.bodies_) model.total_mass_ += b.mass;
+  return model;
+}
+
+int RobotModel::FrameIndex(const std::string& name) const {
+  for (size_t i = 0; i < frames_.size(); ++i) {
+    if (frames_[i].name == name) return static_cast<int>(i);
+  }
+  return -1;
+}
+
+int RobotModel::JointIndex(const std::string& name) const {
+  for (size_t i = 0; i < joints_.size(); ++i) {
+    if (joints_[i].name == name) return static_cast<int>(i);
+  }
+  return -1;
+}
+
+Eigen::VectorXd RobotModel::NominalJointPositions() const {
+  Eigen::VectorXd q = Eigen::VectorXd::Zero(num_joints());
+  for (const RobotLeg& leg : legs_) {
+    for (size_t i = 0; i < leg.joints.size(); ++i)
+      q[leg.joints[i]] = leg.nominal_q[static_cast<Eigen::Index>(i)];
+  }
+  return q;
+}
+
+RobotData RobotModel::MakeData() const {
+  RobotData d;
+  d.X_IBk.assign(bodies_.size(), Eigen::Isometry3d::Identity());
+  d.p_ISk_I.assign(bodies_.size(), Eigen::Vector3d::Zero());
+  d.axis_I.assign(joints_.size(), Eigen::Vector3d::Zero());
+  d.p_IJ_I.assign(joints_.size(), Eigen::Vector3d::Zero());
+  return d;
+}
+
+void RobotModel::UpdateKinematics(const Eigen::Isometry3d& X_IB,
+                                  const Eigen::Ref<const Eigen::VectorXd>& q, RobotData* d) const {
+  d->X_IB = X_IB;
+  d->X_IBk[0] = X_IB;
+  for (size_t j = 0; j < joints_.size(); ++j) {
+    const RobotJoint& joint = joints_[j];
+    const Eigen::Isometry3d X_IJ = d->X_IBk[joint.parent] * joint.X_PJ;
+    d->X_IBk[joint.body] = X_IJ * Eigen::AngleAxisd(q[static_cast<Eigen::Index>(j)], joint.axis_J);
+    d->axis_I[j] = X_IJ.linear() * joint.axis_J;
+    d->p_IJ_I[j] = X_IJ.translation();
+  }
+  for (size_t k = 0; k < bodies_.size(); ++k) d->p_ISk_I[k] = d->X_IBk[k] * bodies_[k].p_BkS_Bk;
+}
+
+Eigen::Isometry3d RobotModel::FramePose(const RobotData& d, int frame) const {
+  return d.X_IBk[frames_[frame].body] * frames_[frame].X_BkF;
+}
+
+void RobotModel::PointJacobian(const RobotData& d, int body, const Eigen::Vector3d& p_IP_I,
+                               Eigen::Ref<Eigen::MatrixXd> J) const {
+  J.setZero();
+  J.block<3, 3>(0, 0).setIdentity();
+  J.block<3, 3>(0, 3) = -Skew(p_IP_I - d.X_IB.translation());
+  for (int b = body; b != 0; b = joints_[b - 1].parent) {
+    const int j = b - 1;
+    J.col(6 + j) = d.axis_I[j].cross(p_IP_I - d.p_IJ_I[j]);
+  }
+}
+
+void RobotModel::GravityGeneralizedForce(const RobotData& d, const Eigen::Vector3d& g_I,
+                                         Eigen::Ref<Eigen::VectorXd> out) const {
+  out.setZero();
+  for (size_t k = 0; k < bodies_.size(); ++k) {
+    const Eigen::Vector3d f = bodies_[k].mass * g_I;
+    const Eigen::Vector3d& p = d.p_ISk_I[k];
+    out.head<3>() += f;
+    out.segment<3>(3) += (p - d.X_IB.translation()).cross(f);
+    for (int b = static_cast<int>(k); b != 0; b = joints_[b - 1].parent) {
+      const int j = b - 1;
+      out[6 + j] += d.axis_I[j].dot((p - d.p_IJ_I[j]).cross(f));
+    }
+  }
+}
+
+Eigen::Vector3d RobotModel::CenterOfMass(const RobotData& d) const {
+  Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+  for (size_t k = 0; k < bodies_.size(); ++k) sum += bodies_[k].mass * d.p_ISk_I[k];
+  return sum / total_mass_;
+}
+
+void RobotModel::LegChainJacobian(
+    int leg_index, const Eigen::Ref<const Eigen::VectorXd>& q_leg, Eigen::Vector3d* p_BF_B,
+    Eigen::Matrix<double, 3, Eigen::Dynamic, 0, 3, kMaxLegJoints>* J) const {
+  const RobotLeg& leg = legs_[leg_index];
+  const int n = static_cast<int>(leg.joints.size());
+  Eigen::Vector3d axes[kMaxLegJoints];
+  Eigen::Vector3d origins[kMaxLegJoints];
+  Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
+  for (int i = 0; i < n; ++i) {
+    const RobotJoint& joint = joints_[leg.joints[i]];
+    const Eigen::Isometry3d X_BJ = X * joint.X_PJ;
+    axes[i] = X_BJ.linear() * joint.axis_J;
+    origins[i] = X_BJ.translation();
+    X = X_BJ * Eigen::AngleAxisd(q_leg[i], joint.axis_J);
+  }
+  *p_BF_B = X * frames_[leg.foot_frame].X_BkF.translation();
+  if (J != nullptr) {
+    J->resize(3, n);
+    for (int i = 0; i < n; ++i) J->col(i) = axes[i].cross(*p_BF_B - origins[i]);
+  }
+}
+
+Eigen::Vector3d RobotModel::FootPositionInBase(
+    int leg, const Eigen::Ref<const Eigen::VectorXd>& q_leg) const {
+  Eigen::Vector3d p;
+  LegChainJacobian(leg, q_leg, &p, nullptr);
+  return p;
+}
+
+double RobotModel::SolveLegIk(int leg_index, const Eigen::Vector3d& p_BF_B,
+                              Eigen::Ref<Eigen::VectorXd> q_leg, int max_iterations,
+                              double tolerance, double damping) const {
+  const RobotLeg& leg = legs_[leg_index];
+  const int n = static_cast<int>(leg.joints.size());
+  Eigen::Matrix<double, 3, Eigen::Dynamic, 0, 3, kMaxLegJoints> J(3, n);
+  Eigen::Vector3d p;
+  double error = 0.0;
+  for (int it = 0; it <= max_iterations; ++it) {
+    LegChainJacobian(leg_index, q_leg, &p, &J);
+    const Eigen::Vector3d e = p_BF_B - p;
+    error = e.norm();
+    if (error < tolerance || it == max_iterations) break;
+    const Eigen::Matrix3d JJt = J * J.transpose() + damping * damping * Eigen::Matrix3d::Identity();
+    const Eigen::Matrix<double, Eigen::Dynamic, 1, 0, kMaxLegJoints, 1> dq =
+        J.transpose() * JJt.ldlt().solve(e);
+    for (int i = 0; i < n; ++i) {
+      const RobotJoint& joint = joints_[leg.joints[i]];
+      q_leg[i] = std::clamp(q_leg[i] + dq[i], joint.lower, joint.upper);
+    }
+  }
+  return error;
+}
+
+}  // namespace skate

@@ -1,0 +1,85 @@
+#include "skate/types.h"
+
+#include "skate/plugin/motion_controller.h"
+#include "skate/plugin/motion_planner.h"
+#include "skate/plugin/skate_model.h"
+#include "skate/plugin/state_estimator.h"
+
+namespace skate {
+
+const char* ToString(LegPhase phase) {
+  switch (phase) {
+    case LegPhase::kStance:
+      return "stance";
+    case LegPhase::kPush:
+      return "push";
+    case LegPhase::kSwing:
+      return "swing";
+  }
+  return "unknown";
+}
+
+void SensorFrame::SizeFor(int n) {
+  q = Eigen::VectorXd::Zero(n);
+  qd = Eigen::VectorXd::Zero(n);
+  tau = Eigen::VectorXd::Zero(n);
+}
+
+void RobotState::SizeFor(int n, int num_legs) {
+  q = Eigen::VectorXd::Zero(n);
+  qd = Eigen::VectorXd::Zero(n);
+  in_contact.assign(static_cast<size_t>(num_legs), 0);
+  f_Wi_I.assign(static_cast<size_t>(num_legs), Eigen::Vector3d::Zero());
+}
+
+void MotionPlan::SizeFor(int num_legs) {
+  legs.assign(static_cast<size_t>(num_legs), LegReference{});
+}
+
+void JointCommand::SizeFor(int n) {
+  mode.assign(static_cast<size_t>(n), JointMode::kOff);
+  tau_ff = Eigen::VectorXd::Zero(n);
+  q_d = Eigen::VectorXd::Zero(n);
+  qd_d = Eigen::VectorXd::Zero(n);
+  kp = Eigen::VectorXd::Zero(n);
+  kd = Eigen::VectorXd::Zero(n);
+}
+
+void JointCommand::SetDamping(double damping_kd) {
+  std::fill(mode.begin(), mode.end(), JointMode::kDamping);
+  tau_ff.setZero();
+  kp.setZero();
+  qd_d.setZero();
+  kd.setConstant(damping_kd);
+}
+
+bool ContactConstraintRows::AddInequality(const Eigen::Vector3d& g, double h_value) {
+  if (num_inequalities >= kMaxInequalities) return false;
+  G.row(num_inequalities) = g.transpose();
+  h[num_inequalities] = h_value;
+  ++num_inequalities;
+  return true;
+}
+
+bool ContactConstraintRows::AddEquality(const Eigen::Vector3d& g, double e_value) {
+  if (num_equalities >= kMaxEqualities) return false;
+  E.row(num_equalities) = g.transpose();
+  e[num_equalities] = e_value;
+  ++num_equalities;
+  return true;
+}
+
+double SkateGeometry::TotalMass() const {
+  double m = 0.0;
+  for (const SkatePrimitive& p : primitives) m += p.mass;
+  return m;
+}
+
+// Out-of-line destructors anchor each interface's vtable and type info in skate::core.
+Plugin::~Plugin() = default;
+SkateModel::~SkateModel() = default;
+StateEstimator::~StateEstimator() = default;
+MotionPlanner::~MotionPlanner() = default;
+MotionController::~MotionController() = default;
+
+}  // namespace skate

@@ -1,0 +1,8 @@
+# Built-in plugin libraries; each is a MODULE loaded by name from the XML configs.
+skate_add_plugin(skate_skates skates/rolling_skate.cc skates/skate_geometry_util.cc)
+skate_add_plugin(skate_estimators estimators/ground_truth_estimator.cc)
+skate_add_plugin(skate_planners planners/stand_planner.cc)
+skate_add_plugin(skate_controllers controllers/joint_pd_controller.cc)
+
+install(TARGETS skate_skates skate_estimators skate_planners skate_controllers
+        LIBRARY DESTINATION ${SKATE_PLUGIN_INSTALL_DIR})

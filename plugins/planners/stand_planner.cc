@@ -1,0 +1,70 @@
+// skate::StandPlanner — holds the nominal stance: torso at the nominal height above the
+// terrain, level, where it was when activated; every leg in stance at its nominal contact point.
+
+#include <Eigen/Core>
+
+#include "skate/config/parameter_reader.h"
+#include "skate/model/robot_model.h"
+#include "skate/plugin/motion_planner.h"
+#include "skate/plugin/plugin_abi.h"
+#include "skate/plugin/skate_model.h"
+
+namespace skate::plugins {
+
+class StandPlanner final : public MotionPlanner {
+ public:
+  void Configure(const PluginContext& context) override {
+    const RobotModel& model = *context.model;
+    // Nominal contact points in B with the base level over flat ground.
+    RobotData data = model.MakeData();
+    model.UpdateKinematics(Eigen::Isometry3d::Identity(), model.NominalJointPositions(), &data);
+    nominal_p_BWi_.resize(static_cast<size_t>(model.num_legs()));
+    double lowest = 0.0;
+    for (int i = 0; i < model.num_legs(); ++i) {
+      const Eigen::Isometry3d X_BF = model.FramePose(data, model.legs()[i].foot_frame);
+      nominal_p_BWi_[i] =
+          context.skate
+              ->ComputeContact(X_BF, Eigen::Matrix3d::Identity(), TerrainPlane{}, LegPhase::kStance)
+              .p_IWi_I;
+      lowest = std::min(lowest, nominal_p_BWi_[i].z());
+    }
+    height_ = context.params->GetDouble("height", -lowest, 0.05, 3.0, "m");
+  }
+  void Activate() override { anchored_ = false; }
+
+  UpdateStatus Update(const RobotState& state, const OperatorCommand&,
+                      MotionPlan* plan) noexcept override {
+    const Eigen::Matrix3d& R_IC = state.R_IC;
+    if (!anchored_) {
+      anchor_p_IB_C_ = R_IC.transpose() * state.p_IB_I;
+      anchored_ = true;
+    }
+    plan->step = state.step;
+    // Height above the terrain plane, measured along C's z (the terrain normal).
+    const double terrain_z_C = state.terrain.offset;
+    plan->p_IB_C = Eigen::Vector3d(anchor_p_IB_C_.x(), anchor_p_IB_C_.y(), terrain_z_C + height_);
+    plan->v_IB_C.setZero();
+    plan->a_IB_C.setZero();
+    plan->q_CB.setIdentity();
+    plan->w_IB_C.setZero();
+    for (size_t i = 0; i < plan->legs.size(); ++i) {
+      LegReference& leg = plan->legs[i];
+      leg.phase = LegPhase::kStance;
+      leg.phase_progress = 0.0;
+      leg.p_BWi_C = nominal_p_BWi_[i];
+      leg.v_BWi_C.setZero();
+    }
+    return UpdateStatus::Ok();
+  }
+
+ private:
+  std::vector<Eigen::Vector3d> nominal_p_BWi_;
+  double height_{0.5};
+  bool anchored_{false};
+  Eigen::Vector3d anchor_p_IB_C_{Eigen::Vector3d::Zero()};
+};
+
+}  // namespace skate::plugins
+
+SKATE_PLUGIN_LIBRARY("skate_planners",
+                     SKATE_PLUGIN_CLASS(skate::plugins::StandPlanner, "skate::StandPlanner"))
