@@ -1,1 +1,27 @@
-# tests added below
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+# skate_add_test(NAME LABEL <unit|integration|regression|fuzz> SOURCES ... [LIBS ...]
+#                [TIMEOUT s])
+function(skate_add_test name)
+  cmake_parse_arguments(T "" "LABEL;TIMEOUT" "SOURCES;LIBS" ${ARGN})
+  if(NOT T_TIMEOUT)
+    set(T_TIMEOUT 120)
+  endif()
+  add_executable(${name} ${T_SOURCES})
+  target_link_libraries(${name} PRIVATE skate::core GTest::gtest GTest::gtest_main ${T_LIBS})
+  target_compile_definitions(${name} PRIVATE
+    SKATE_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+    SKATE_BINARY_DIR="${PROJECT_BINARY_DIR}"
+    SKATE_PLUGIN_BUILD_DIR="${SKATE_PLUGIN_OUTPUT_DIR}"
+    SKATE_TEST_PLUGIN_DIR="${PROJECT_BINARY_DIR}/test_plugins")
+  skate_set_warnings(${name})
+  set_target_properties(${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/tests)
+  gtest_discover_tests(${name}
+    WORKING_DIRECTORY ${PROJECT_BINARY_DIR}
+    PROPERTIES LABELS ${T_LABEL} TIMEOUT ${T_TIMEOUT}
+    DISCOVERY_TIMEOUT 30)
+endfunction()
+
+add_subdirectory(unit)
+add_subdirectory(integration)
