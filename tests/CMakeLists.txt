@@ -9,7 +9,7 @@ function(skate_add_test name)
     set(T_TIMEOUT 120)
   endif()
   add_executable(${name} ${T_SOURCES})
-  target_link_libraries(${name} PRIVATE skate::core GTest::gtest GTest::gtest_main ${T_LIBS})
+  target_link_libraries(${name} PRIVATE skate::core GTest::gmock GTest::gtest GTest::gtest_main ${T_LIBS})
   target_compile_definitions(${name} PRIVATE
     SKATE_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     SKATE_BINARY_DIR="${PROJECT_BINARY_DIR}"
@@ -23,5 +23,6 @@ function(skate_add_test name)
     DISCOVERY_TIMEOUT 30)
 endfunction()
 
+add_subdirectory(test_plugins)
 add_subdirectory(unit)
 add_subdirectory(integration)

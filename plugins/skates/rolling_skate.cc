@@ -55,7 +55,8 @@ void RollingSkate::ConfigureCommon(const ParameterReader& params, const SkatePri
   mount.I_P_P = Eigen::Vector3d::Constant(i);
   geometry_.primitives.push_back(mount);
 
-  mu_lateral_ = params.GetDouble("mu_lateral", 0.5, 0.0, 2.0);
+  // Default: a conservative estimate below the physical sideways friction.
+  mu_lateral_ = params.GetDouble("mu_lateral", 0.8 * lateral_friction, 0.0, 2.0);
   mu_push_ = params.GetDouble("mu_push", 0.6, 0.0, 2.0);
   ReadNormalBounds(params, &f_normal_min_, &f_normal_max_);
   // The controller's friction is its own estimate and must never exceed the physical one.

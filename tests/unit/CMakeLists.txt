@@ -1,1 +1,8 @@
-# unit tests
+skate_add_test(loader_test LABEL unit SOURCES loader_test.cc)
+add_dependencies(loader_test skate_test_plugins skate_skates)
+skate_add_test(config_test LABEL unit SOURCES config_test.cc)
+add_dependencies(config_test skate_skates skate_estimators skate_planners skate_controllers)
+skate_add_test(robot_model_test LABEL unit SOURCES robot_model_test.cc)
+skate_add_test(math_test LABEL unit SOURCES math_test.cc)
+skate_add_test(skate_model_test LABEL unit SOURCES skate_model_test.cc)
+add_dependencies(skate_model_test skate_skates)

@@ -1,0 +1,14 @@
+# Plugin libraries made for the loader tests; kept out of the real plugin directory.
+set(SKATE_TEST_PLUGIN_OUTPUT ${PROJECT_BINARY_DIR}/test_plugins)
+function(skate_add_test_plugin name)
+  add_library(${name} MODULE ${ARGN})
+  target_link_libraries(${name} PRIVATE skate::core)
+  set_target_properties(${name} PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${SKATE_TEST_PLUGIN_OUTPUT})
+  skate_set_warnings(${name})
+endfunction()
+
+skate_add_test_plugin(skate_test_good good_plugin.cc)
+skate_add_test_plugin(skate_test_no_entry no_entry_plugin.cc)
+skate_add_test_plugin(skate_test_abi_mismatch good_plugin.cc)
+target_compile_definitions(skate_test_abi_mismatch PRIVATE SKATE_SDK_ABI_VERSION_OVERRIDE=99)
+add_custom_target(skate_test_plugins DEPENDS skate_test_good skate_test_no_entry skate_test_abi_mismatch)
