@@ -26,3 +26,16 @@ endfunction()
 add_subdirectory(test_plugins)
 add_subdirectory(unit)
 add_subdirectory(integration)
+
+# Every shipped XML validates against its schema (xmllint).
+add_test(NAME schema.validate_configs
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/schema/validate_configs.sh ${PROJECT_SOURCE_DIR})
+set_tests_properties(schema.validate_configs PROPERTIES LABELS unit TIMEOUT 60)
+
+add_subdirectory(cli)
+
+# The installed SDK: relocatable, find_package(Skate) from an out-of-tree plugin project.
+add_test(NAME install.out_of_tree_plugin
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install/install_and_build_out_of_tree.sh
+                 ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
+set_tests_properties(install.out_of_tree_plugin PROPERTIES LABELS integration TIMEOUT 300)

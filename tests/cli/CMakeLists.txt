@@ -1,0 +1,18 @@
+# The `skate` front end as a user runs it.
+file(GLOB SKATE_SHIPPED_ROBOT_CONFIGS ${PROJECT_SOURCE_DIR}/configs/robots/*.xml)
+foreach(config ${SKATE_SHIPPED_ROBOT_CONFIGS})
+  get_filename_component(name ${config} NAME_WE)
+  add_test(NAME cli.check.${name} COMMAND skate check ${config})
+  set_tests_properties(cli.check.${name} PROPERTIES LABELS unit TIMEOUT 60
+                       PASS_REGULAR_EXPRESSION ": ok")
+endforeach()
+
+add_test(NAME cli.plugins COMMAND skate plugins)
+set_tests_properties(cli.plugins PROPERTIES LABELS unit TIMEOUT 60
+  PASS_REGULAR_EXPRESSION "skate::WheelSkate +skate::SkateModel v1.*skate::PointFoot")
+
+# A broken config: non-zero exit, and the message points at the file and line.
+add_test(NAME cli.check_broken_config
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_broken_config.sh $<TARGET_FILE:skate>
+                 ${PROJECT_SOURCE_DIR}/configs/robots/anymal_b_wheels.xml)
+set_tests_properties(cli.check_broken_config PROPERTIES LABELS unit TIMEOUT 60)
