@@ -46,9 +46,12 @@ include(SkatePlugin)
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(tinyxml2 REQUIRED)
 find_package(urdfdom REQUIRED)
+find_package(fastcdr REQUIRED)
+find_package(fastrtps 2.9 REQUIRED)
 
 # ---- parts ---------------------------------------------------------------------------------
 add_subdirectory(core)
+add_subdirectory(idl)
 add_subdirectory(plugins)
 if(SKATE_BUILD_TOOLS)
   add_subdirectory(tools)

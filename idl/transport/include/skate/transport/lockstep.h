@@ -1,0 +1,79 @@
+#pragma once
+// The lockstep protocol between the simulator (or HAL) and the host, over two topics that
+// carry the step number. One step k = one control tick = N physics steps:
+//
+//   sim:   publish RobotSensors{k} -> wait JointCommand{k} -> step physics N times -> k+1
+//   host:  wait RobotSensors{k}   -> compute              -> publish JointCommand{k}
+//
+// Before step 0 both sides wait until their writer and reader are matched (a VOLATILE writer
+// drops what it writes before a reader matches). Every wait is bounded; a peer that dies is
+// reported through the MANUAL_BY_TOPIC liveliness lease (~100 ms, configs/dds) and a peer that
+// is alive but stuck through the step timeout.
+//
+// Real-time mode (hardware, or a sim on the wall clock) uses the same endpoints without the
+// waits: the sim publishes on its clock and applies the newest command (TakeLatestCommand),
+// the host runs on its own timer with the newest sensors (TakeLatestSensors).
+
+#include <chrono>
+#include <cstdint>
+
+#include "skate/transport/endpoint.h"
+#include "skate/types.h"
+
+namespace skate::transport {
+
+struct LockstepOptions {
+  std::chrono::nanoseconds match_timeout{std::chrono::seconds(10)};  // before step 0
+  std::chrono::nanoseconds step_timeout{std::chrono::seconds(2)};    // per step
+};
+
+// Simulator / HAL side.
+class SimLockstep {
+ public:
+  explicit SimLockstep(Participant& participant, const LockstepOptions& options = {});
+
+  // Step 0: true once the host's command writer and sensor reader are matched.
+  bool WaitForHost();
+  // Publishes `sensors` (whose step is k) and waits for the command of step k.
+  WaitStatus Exchange(const SensorFrame& sensors, JointCommand* command);
+
+  // Real-time mode.
+  bool PublishSensors(const SensorFrame& sensors) { return sensors_.Publish(sensors); }
+  bool TakeLatestCommand(JointCommand* command) { return commands_.TakeLatest(command); }
+
+  Writer<SensorFrame>& sensors() { return sensors_; }
+  Reader<JointCommand>& commands() { return commands_; }
+
+ private:
+  LockstepOptions options_;
+  Writer<SensorFrame> sensors_;
+  Reader<JointCommand> commands_;
+};
+
+// Host side.
+class HostLockstep {
+ public:
+  explicit HostLockstep(Participant& participant, const LockstepOptions& options = {});
+
+  // Step 0: true once the sim's sensor writer and command reader are matched.
+  bool WaitForSim();
+  // The sensors of the step after the last one received (any step for the first); repeats of
+  // older steps are dropped, a gap returns kOutOfOrder.
+  WaitStatus WaitSensors(SensorFrame* sensors);
+  bool PublishCommand(const JointCommand& command) { return commands_.Publish(command); }
+
+  // Real-time mode: the newest sensors, non-blocking.
+  bool TakeLatestSensors(SensorFrame* sensors) { return sensors_.TakeLatest(sensors); }
+
+  Reader<SensorFrame>& sensors() { return sensors_; }
+  Writer<JointCommand>& commands() { return commands_; }
+
+ private:
+  LockstepOptions options_;
+  Reader<SensorFrame> sensors_;
+  Writer<JointCommand> commands_;
+  std::int64_t last_step_{-1};
+  bool first_{true};
+};
+
+}  // namespace skate::transport

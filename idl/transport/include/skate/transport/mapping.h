@@ -1,0 +1,43 @@
+#pragma once
+// Core / transport value types <-> the DDS types generated from idl/*.idl. Used by the
+// transport's Writer/Reader; public so tests and tools that speak raw DDS can reuse it.
+// Nothing here allocates once the output is sized; a FromDds output whose size differs from
+// the sample's count is resized (allocates once).
+//
+// ToDds returns false when the value does not fit the bounded type (more than kMaxJoints
+// joints, kMaxLegs legs, kMaxSubsteps sub-steps); unused array entries are zeroed so a sample
+// is a pure function of the value. FromDds returns false on a malformed sample (count above
+// the bound, unknown joint or skate mode) and leaves `*out` unspecified.
+
+#include "skate/transport/messages.h"
+#include "skate/types.h"
+#include "skate_msgs.h"
+#include "twist.h"
+
+namespace skate::transport {
+
+bool ToDds(const SensorFrame& in, msg::RobotSensors* out);
+bool FromDds(const msg::RobotSensors& in, SensorFrame* out);
+
+bool ToDds(const JointCommand& in, msg::JointCommand* out);
+bool FromDds(const msg::JointCommand& in, JointCommand* out);
+
+bool ToDds(const GroundTruth& in, msg::GroundTruth* out);
+bool FromDds(const msg::GroundTruth& in, GroundTruth* out);
+
+bool ToDds(const ControllerStatus& in, msg::ControllerStatus* out);
+bool FromDds(const msg::ControllerStatus& in, ControllerStatus* out);
+
+bool ToDds(const HalStatus& in, msg::HalStatus* out);
+bool FromDds(const msg::HalStatus& in, HalStatus* out);
+
+bool ToDds(const EStop& in, msg::EStop* out);
+bool FromDds(const msg::EStop& in, EStop* out);
+
+bool ToDds(const ModeRequest& in, msg::SkateModeRequest* out);
+bool FromDds(const msg::SkateModeRequest& in, ModeRequest* out);
+
+bool ToDds(const Twist& in, geometry_msgs::msg::dds_::Twist_* out);
+bool FromDds(const geometry_msgs::msg::dds_::Twist_& in, Twist* out);
+
+}  // namespace skate::transport

@@ -1,0 +1,54 @@
+#include "skate/transport/lockstep.h"
+
+namespace skate::transport {
+
+namespace internal {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+std::chrono::nanoseconds Remaining(Clock::time_point deadline) {
+  return std::max(std::chrono::nanoseconds{0},
+                  std::chrono::duration_cast<std::chrono::nanoseconds>(deadline - Clock::now()));
+}
+
+}  // namespace
+}  // namespace internal
+
+SimLockstep::SimLockstep(Participant& participant, const LockstepOptions& options)
+    : options_(options), sensors_(participant), commands_(participant) {}
+
+bool SimLockstep::WaitForHost() {
+  const auto deadline = internal::Clock::now() + options_.match_timeout;
+  return sensors_.WaitForReaders(1, internal::Remaining(deadline)) &&
+         commands_.WaitForWriters(1, internal::Remaining(deadline));
+}
+
+WaitStatus SimLockstep::Exchange(const SensorFrame& sensors, JointCommand* command) {
+  if (!sensors_.Publish(sensors)) return WaitStatus::kRejected;
+  return commands_.WaitForStep(sensors.step, command, options_.step_timeout);
+}
+
+HostLockstep::HostLockstep(Participant& participant, const LockstepOptions& options)
+    : options_(options), sensors_(participant), commands_(participant) {}
+
+bool HostLockstep::WaitForSim() {
+  const auto deadline = internal::Clock::now() + options_.match_timeout;
+  return sensors_.WaitForWriters(1, internal::Remaining(deadline)) &&
+         commands_.WaitForReaders(1, internal::Remaining(deadline));
+}
+
+WaitStatus HostLockstep::WaitSensors(SensorFrame* sensors) {
+  const auto deadline = internal::Clock::now() + options_.step_timeout;
+  for (;;) {
+    const WaitStatus status = sensors_.Wait(sensors, internal::Remaining(deadline));
+    if (status != WaitStatus::kOk) return status;
+    if (!first_ && sensors->step <= last_step_) continue;  // a repeat of an older step
+    const bool in_order = first_ || sensors->step == last_step_ + 1;
+    first_ = false;
+    last_step_ = sensors->step;
+    return in_order ? WaitStatus::kOk : WaitStatus::kOutOfOrder;
+  }
+}
+
+}  // namespace skate::transport
