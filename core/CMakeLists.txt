@@ -5,6 +5,7 @@ configure_file(cmake/version.h.in ${CMAKE_CURRENT_BINARY_DIR}/include/skate/vers
 
 add_library(skate_core SHARED
   src/config_error.cc
+  src/dense_qp.cc
   src/parameter_reader.cc
   src/plane_fit.cc
   src/plugin_loader.cc

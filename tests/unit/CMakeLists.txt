@@ -6,3 +6,9 @@ skate_add_test(robot_model_test LABEL unit SOURCES robot_model_test.cc)
 skate_add_test(math_test LABEL unit SOURCES math_test.cc)
 skate_add_test(skate_model_test LABEL unit SOURCES skate_model_test.cc)
 add_dependencies(skate_model_test skate_skates)
+# ALGLIB (GPL) is a test-only oracle for the QP; it is never linked into anything installed.
+skate_add_test(qp_test LABEL unit SOURCES qp_test.cc LIBS alglib)
+target_include_directories(qp_test SYSTEM PRIVATE /usr/include/libalglib)
+skate_add_test(no_allocation_test LABEL unit
+               SOURCES no_allocation_test.cc ../support/allocation_counter.cc)
+add_dependencies(no_allocation_test skate_skates skate_estimators skate_planners skate_controllers)
