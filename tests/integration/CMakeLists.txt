@@ -1,1 +1,2 @@
 # integration tests (several processes)
+add_subdirectory(dds)

@@ -153,8 +153,8 @@ class ReaderCore {
       if (TakeNext(sample)) return WaitStatus::kOk;
       Refresh();
       // Reported only when nothing is pending: the last sample of a dead peer still counts.
-      if (peer_.ever_matched && peer_.matched == 0) return WaitStatus::kPeerGone;
-      if (peer_.ever_alive && peer_.alive == 0) return WaitStatus::kPeerLost;
+      if (peer_.Lost()) return WaitStatus::kPeerLost;
+      if (peer_.Gone()) return WaitStatus::kPeerGone;
       const auto now = Clock::now();
       if (now >= deadline) return WaitStatus::kTimeout;
       waitset_.wait(active_, ToDdsDuration(deadline - now));
@@ -182,6 +182,7 @@ class ReaderCore {
     reader_->get_liveliness_changed_status(liveliness_);
     peer_.matched = matched_.current_count;
     peer_.alive = liveliness_.alive_count;
+    peer_.not_alive = liveliness_.not_alive_count;
     peer_.ever_matched = peer_.ever_matched || matched_.total_count > 0;
     peer_.ever_alive =
         peer_.ever_alive || liveliness_.alive_count > 0 || liveliness_.not_alive_count > 0;

@@ -1,5 +1,7 @@
 #include "skate/transport/lockstep.h"
 
+#include <algorithm>
+
 namespace skate::transport {
 
 namespace internal {
@@ -25,8 +27,15 @@ bool SimLockstep::WaitForHost() {
 }
 
 WaitStatus SimLockstep::Exchange(const SensorFrame& sensors, JointCommand* command) {
-  if (!sensors_.Publish(sensors)) return WaitStatus::kRejected;
-  return commands_.WaitForStep(sensors.step, command, options_.step_timeout);
+  const auto deadline = internal::Clock::now() + options_.step_timeout;
+  for (;;) {
+    if (!sensors_.Publish(sensors)) return WaitStatus::kRejected;
+    const auto remaining = internal::Remaining(deadline);
+    const WaitStatus status =
+        commands_.WaitForStep(sensors.step, command, std::min(remaining, options_.resend_period));
+    if (status != WaitStatus::kTimeout || remaining <= options_.resend_period) return status;
+    ++resends_;
+  }
 }
 
 HostLockstep::HostLockstep(Participant& participant, const LockstepOptions& options)

@@ -40,12 +40,18 @@ const char* ToString(WaitStatus status);
 
 // What a reader knows about the writers of its topic.
 struct PeerStatus {
-  int matched{0};  // writers matched now
-  int alive{0};    // writers whose liveliness is current
+  int matched{0};    // writers matched now
+  int alive{0};      // writers whose liveliness is current
+  int not_alive{0};  // matched writers whose lease expired (DDS not_alive_count)
   bool ever_matched{false};
   bool ever_alive{false};
-  // True once the writers were seen and none is left alive.
-  bool Lost() const { return (ever_alive && alive == 0) || (ever_matched && matched == 0); }
+  // A lease expired and no writer is alive: the peer died or hangs without its DDS threads.
+  bool Lost() const { return alive == 0 && not_alive > 0; }
+  // Every writer left cleanly (a deleted writer stops being alive without becoming
+  // "not alive", and is then unmatched).
+  bool Gone() const {
+    return (ever_matched && matched == 0) || (ever_alive && alive == 0 && not_alive == 0);
+  }
 };
 
 template <class T>

@@ -25,6 +25,11 @@ namespace skate::transport {
 struct LockstepOptions {
   std::chrono::nanoseconds match_timeout{std::chrono::seconds(10)};  // before step 0
   std::chrono::nanoseconds step_timeout{std::chrono::seconds(2)};    // per step
+  // The sim re-publishes the sensors of step k when no command came for this long. Matching
+  // is not symmetric: the sim's writer can match the host's reader before that reader has
+  // matched the writer, and Fast DDS's VOLATILE reader then treats the first sample as
+  // historical and never delivers it. A repeat is harmless: the host drops a step it has.
+  std::chrono::nanoseconds resend_period{std::chrono::milliseconds(20)};
 };
 
 // Simulator / HAL side.
@@ -34,8 +39,11 @@ class SimLockstep {
 
   // Step 0: true once the host's command writer and sensor reader are matched.
   bool WaitForHost();
-  // Publishes `sensors` (whose step is k) and waits for the command of step k.
+  // Publishes `sensors` (whose step is k) and waits for the command of step k, re-publishing
+  // every resend_period until step_timeout.
   WaitStatus Exchange(const SensorFrame& sensors, JointCommand* command);
+  // How many times Exchange re-published (normally only around step 0).
+  std::uint64_t resends() const { return resends_; }
 
   // Real-time mode.
   bool PublishSensors(const SensorFrame& sensors) { return sensors_.Publish(sensors); }
@@ -48,6 +56,7 @@ class SimLockstep {
   LockstepOptions options_;
   Writer<SensorFrame> sensors_;
   Reader<JointCommand> commands_;
+  std::uint64_t resends_{0};
 };
 
 // Host side.

@@ -1,0 +1,14 @@
+# DDS integration tests: two or more processes on the loopback profile, each TEST on its own
+# domain id (150-159) so that ctest -j runs them side by side.
+
+# The second process of the tests (and of bench/dds).
+add_executable(skate-dds-peer dds_peer.cc)
+target_link_libraries(skate-dds-peer PRIVATE skate::transport)
+skate_set_warnings(skate-dds-peer)
+
+skate_add_test(dds_lockstep_test LABEL integration TIMEOUT 120
+  SOURCES dds_lockstep_test.cc
+  LIBS skate::transport)
+add_dependencies(dds_lockstep_test skate-dds-peer)
+target_compile_definitions(dds_lockstep_test PRIVATE
+  SKATE_DDS_PEER_PATH="$<TARGET_FILE:skate-dds-peer>")
