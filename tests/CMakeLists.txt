@@ -26,6 +26,7 @@ endfunction()
 add_subdirectory(test_plugins)
 add_subdirectory(unit)
 add_subdirectory(integration)
+add_subdirectory(sim)
 
 # Every shipped XML validates against its schema (xmllint).
 add_test(NAME schema.validate_configs

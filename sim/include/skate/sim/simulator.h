@@ -1,0 +1,226 @@
+#pragma once
+// The headless physics of skate-sim: one robot (a Bullet Featherstone btMultiBody built from
+// the URDF and the skate model's geometry) in a static world.
+//
+// The physical world is honest: after t = 0 nothing moves the robot but gravity, contacts and
+// the joint torques its drives produce. The simulator never sets a pose or velocity once
+// stepping has started (SetInitialState refuses), applies no force to the base or a link, no
+// torque to a wheel axle, and adds no constraint beyond joints, joint limits and contacts.
+// The one modelled contact effect beyond Bullet's: a wheel's rolling resistance, the moment
+// c_rr·N·r of the ground's normal force N acting ahead of the contact patch, applied to the
+// wheel about its axle, opposing its rolling (see Simulator::Step). It is a contact force,
+// it changes no linear momentum, and its reaction goes to the ground.
+//
+// Model/Data split: the robot description is fixed at construction, every per-step buffer is
+// allocated there too; Step() does not allocate (Bullet's own pools aside, which stop growing
+// once the contact set has been seen).
+//
+// Deterministic: the same description, options, initial state and command sequence give
+// bit-identical results (single thread, no randomised solver order, seeded sensor noise).
+
+#include <cstdint>
+#include <memory>
+#include <random>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+
+#include "skate/config/robot_config.h"
+#include "skate/model/robot_model.h"
+#include "skate/plugin/skate_model.h"
+#include "skate/sim/actuator.h"
+#include "skate/sim/world_description.h"
+#include "skate/types.h"
+
+namespace skate::sim {
+
+// What the simulator needs to know about the robot: the same URDF, legs and skate model
+// (geometry) the controller side uses.
+struct SimRobotDescription {
+  std::string urdf_file;
+  std::vector<LegConfig> legs;
+  SkateGeometry skate;
+  static SimRobotDescription FromConfig(const RobotConfig& config, const SkateGeometry& skate);
+};
+
+// IMU noise: white noise per sample plus a constant bias drawn once per run, both from the
+// seeded generator. Typical of an industrial MEMS IMU (ANYmal's Xsens MTi class) sampled at
+// 400 Hz.
+struct ImuNoise {
+  bool enabled{true};
+  double gyro_noise{0.0025};            // rad/s, std per sample
+  double gyro_bias{0.0035};             // rad/s, std of the per-run bias
+  double accel_noise{0.0085};           // m/s², std per sample
+  double accel_bias{0.05};              // m/s², std of the per-run bias
+  double orientation_noise{0.001};      // rad, std per sample, each axis
+  double orientation_bias_tilt{0.002};  // rad, std of the per-run roll/pitch offset
+  double orientation_bias_yaw{0.01};    // rad, std of the per-run yaw offset
+};
+
+struct EncoderNoise {
+  double position{0.0};  // rad, std per sample
+  double velocity{0.0};  // rad/s
+  double torque{0.0};    // N·m
+};
+
+struct SimOptions {
+  double physics_hz{1200.0};
+  std::uint64_t seed{0};
+  ImuNoise imu;
+  EncoderNoise encoders;
+  // Drive torque-speed curve knee (see ActuatorLimits); torque and speed limits come from the
+  // URDF's <limit effort velocity>.
+  double actuator_knee_fraction{0.75};
+  // Bullet clamps every generalized velocity to this (default 100, which a 4 cm wheel reaches
+  // at 4 m/s; bullet3 #1890). Raised far above anything physical; velocity_monitor() checks it
+  // never binds.
+  double max_coordinate_velocity{1000.0};
+  // Friction of the robot's own links (base, legs) when they touch the ground.
+  double body_friction{0.8};
+  // A leg or skate primitive is "in contact" when its normal force exceeds this.
+  double contact_force_threshold{1.0};  // N
+  // Below this rolling rate a wheel's rolling-resistance moment fades linearly to zero, so it
+  // never chatters through zero (≈ 2 cm/s on a 4 cm wheel).
+  double rolling_resistance_smoothing{0.5};  // rad/s
+  // Legs hitting each other: off (a leg never reaches another in the gaits we run, and
+  // adjacent links overlap at their joints).
+  bool self_collision{false};
+  // Fill SensorFrame's ground-truth fields (debugging estimator only; never in regression).
+  bool sensor_ground_truth{false};
+};
+
+// The robot's state at t = 0. Joint vectors in RobotModel order (legs in config order, hip to
+// foot). With roll_wheels, every passive wheel starts spinning so that it rolls without
+// slipping on a horizontal ground for the given base velocity.
+struct InitialState {
+  Eigen::Vector3d p_IB_I{0.0, 0.0, 0.6};
+  Eigen::Quaterniond q_IB{Eigen::Quaterniond::Identity()};
+  Eigen::Vector3d v_IB_I{Eigen::Vector3d::Zero()};
+  Eigen::Vector3d w_IB_I{Eigen::Vector3d::Zero()};
+  Eigen::VectorXd q;   // empty = the nominal stance
+  Eigen::VectorXd qd;  // empty = zero
+  bool roll_wheels{true};
+};
+
+// Contact of one skate primitive (wheel, blade, claw, sphere) with the world, over the last
+// physics step. Forces act on the robot.
+struct PrimitiveContact {
+  SkatePrimitive::Kind kind{SkatePrimitive::Kind::kSphere};
+  bool in_contact{false};
+  Eigen::Vector3d f_I{Eigen::Vector3d::Zero()};   // total contact force, N
+  double f_normal{0.0};                           // N, along the contact normals
+  Eigen::Vector3d n_I{Eigen::Vector3d::UnitZ()};  // normal-force-weighted contact normal
+  Eigen::Vector3d p_I{Eigen::Vector3d::Zero()};   // centre of pressure
+};
+
+struct LegGroundTruth {
+  bool in_contact{false};
+  Eigen::Vector3d f_I{Eigen::Vector3d::Zero()};  // sum over the leg's skate primitives
+  std::vector<PrimitiveContact> primitives;      // the skate geometry's order (kMount: empty)
+};
+
+// The truth after the last physics step (for metrics and reports; the host never reads it in
+// regression).
+struct GroundTruth {
+  std::int64_t step{0};  // physics steps taken
+  double time{0.0};      // s
+  Eigen::Vector3d p_IB_I{Eigen::Vector3d::Zero()};
+  Eigen::Quaterniond q_IB{Eigen::Quaterniond::Identity()};
+  Eigen::Vector3d v_IB_I{Eigen::Vector3d::Zero()};  // velocity of the base frame origin
+  Eigen::Vector3d w_IB_I{Eigen::Vector3d::Zero()};
+  Eigen::Vector3d a_IB_I{Eigen::Vector3d::Zero()};  // over the last step
+  Eigen::Vector3d p_ICom_I{Eigen::Vector3d::Zero()};
+  Eigen::Vector3d L_I{Eigen::Vector3d::Zero()};  // total linear momentum, kg·m/s
+  Eigen::VectorXd q, qd;                         // joints, model order
+  Eigen::VectorXd tau_commanded;                 // what the drive loop asked for, N·m
+  Eigen::VectorXd tau_applied;                   // after the drive's saturation, N·m
+  Eigen::VectorXd wheel_qd;                      // per leg, passive wheel rate (0 if none)
+  std::vector<LegGroundTruth> legs;
+  // Every contact force on the robot (skates and any other link), N.
+  Eigen::Vector3d f_contact_I{Eigen::Vector3d::Zero()};
+  // Σ max(τ q̇, 0) dt over all joints and steps so far (cost of transport numerator), J.
+  double positive_work{0.0};
+};
+
+// Bullet's generalized-velocity clamp (max coordinate velocity) must never act.
+struct VelocityMonitor {
+  double limit{0.0};
+  double max_abs_seen{0.0};          // largest |u_i| at the end of any step
+  std::int64_t near_limit_steps{0};  // steps with some |u_i| above half the limit
+  bool NeverBound() const { return near_limit_steps == 0 && max_abs_seen < 0.5 * limit; }
+};
+
+class Simulator {
+ public:
+  // Builds the Bullet world. Throws ConfigError for an unusable URDF, skate or world.
+  Simulator(const SimRobotDescription& robot, const WorldDescription& world,
+            const SimOptions& options);
+  ~Simulator();
+  Simulator(const Simulator&) = delete;
+  Simulator& operator=(const Simulator&) = delete;
+
+  // The kinematic model the controller side uses (skate masses on the feet). Joint order of
+  // every vector here.
+  const RobotModel& model() const { return *model_; }
+  int num_joints() const { return model_->num_joints(); }
+  int num_legs() const { return model_->num_legs(); }
+  double dt() const { return dt_; }
+  double time() const { return ground_truth_.time; }
+  std::int64_t step() const { return ground_truth_.step; }
+  // Σ of the multibody's link masses (robot + skates), kg.
+  double total_mass() const;
+
+  // The base height at which the lowest skate point of the stance q touches z = 0 on a
+  // horizontal robot (for placing it at t = 0).
+  double StandingBaseHeight(const Eigen::VectorXd& q) const;
+  InitialState NominalStance(double clearance = 0.0) const;
+
+  // Only before the first Step(); throws std::logic_error afterwards.
+  void SetInitialState(const InitialState& state);
+  // Held until the next call (zero-order hold); sizes must match num_joints(), else
+  // std::invalid_argument.
+  void SetCommand(const JointCommand& command);
+  // One physics step of dt().
+  void Step();
+
+  // What the robot's sensors read now: encoders, drive torques (the applied ones), IMU (with
+  // noise), time; `control_step` is the lockstep step k. `frame` should be sized for
+  // num_joints() (SizeFor); it is resized otherwise.
+  void FillSensorFrame(std::int64_t control_step, SensorFrame* frame);
+
+  const GroundTruth& ground_truth() const { return ground_truth_; }
+  // Pose in I of a skate primitive's collider (leg, index into the skate geometry), as Bullet
+  // has it; throws std::out_of_range for a kMount or unknown primitive.
+  Eigen::Isometry3d PrimitivePose(int leg, int primitive) const;
+  const VelocityMonitor& velocity_monitor() const { return velocity_monitor_; }
+  // Drive faults: non-finite torques replaced by zero.
+  std::int64_t non_finite_commands() const { return non_finite_commands_; }
+
+ private:
+  struct Impl;
+  void UpdateGroundTruth();
+  void ReadContacts();
+
+  std::unique_ptr<RobotModel> model_;
+  std::vector<SkatePrimitive> skate_primitives_;
+  SimOptions options_;
+  double dt_{0.0};
+  std::unique_ptr<Impl> impl_;
+
+  JointCommand command_;
+  GroundTruth ground_truth_;
+  VelocityMonitor velocity_monitor_;
+  std::int64_t non_finite_commands_{0};
+  bool started_{false};
+
+  // Sensors.
+  std::mt19937_64 rng_;
+  std::normal_distribution<double> normal_{0.0, 1.0};
+  Eigen::Vector3d gyro_bias_{Eigen::Vector3d::Zero()};
+  Eigen::Vector3d accel_bias_{Eigen::Vector3d::Zero()};
+  Eigen::Quaterniond q_bias_{Eigen::Quaterniond::Identity()};
+};
+
+}  // namespace skate::sim

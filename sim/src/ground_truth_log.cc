@@ -1,0 +1,85 @@
+#include "skate/sim/ground_truth_log.h"
+
+#include <stdexcept>
+
+namespace skate::sim {
+namespace {
+
+void Append(double v, std::string* out) {
+  char buffer[32];
+  const int n = std::snprintf(buffer, sizeof(buffer), ",%.17g", v);
+  out->append(buffer, static_cast<size_t>(n));
+}
+
+void Append3(const Eigen::Vector3d& v, std::string* out) {
+  for (int i = 0; i < 3; ++i) Append(v[i], out);
+}
+
+}  // namespace
+
+std::string GroundTruthLog::Header(const RobotModel& model) {
+  std::string h = "step,time";
+  for (const char* c : {"p_IB_x", "p_IB_y",      "p_IB_z",      "q_IB_w",     "q_IB_x", "q_IB_y",
+                        "q_IB_z", "v_IB_x",      "v_IB_y",      "v_IB_z",     "w_IB_x", "w_IB_y",
+                        "w_IB_z", "com_x",       "com_y",       "com_z",      "L_x",    "L_y",
+                        "L_z",    "f_contact_x", "f_contact_y", "f_contact_z"}) {
+    h += std::string(",") + c;
+  }
+  for (const char* what : {"q", "qd", "tau_cmd", "tau"}) {
+    for (const RobotJoint& j : model.joints()) h += "," + std::string(what) + "_" + j.name;
+  }
+  for (const RobotLeg& leg : model.legs()) {
+    for (const char* what : {"contact", "f_x", "f_y", "f_z", "wheel_qd"}) {
+      h += "," + leg.name + "_" + what;
+    }
+  }
+  h += ",positive_work\n";
+  return h;
+}
+
+void GroundTruthLog::AppendRow(const GroundTruth& gt, std::string* out) {
+  out->append(std::to_string(gt.step));
+  Append(gt.time, out);
+  Append3(gt.p_IB_I, out);
+  for (double v : {gt.q_IB.w(), gt.q_IB.x(), gt.q_IB.y(), gt.q_IB.z()}) Append(v, out);
+  Append3(gt.v_IB_I, out);
+  Append3(gt.w_IB_I, out);
+  Append3(gt.p_ICom_I, out);
+  Append3(gt.L_I, out);
+  Append3(gt.f_contact_I, out);
+  for (const Eigen::VectorXd* v : {&gt.q, &gt.qd, &gt.tau_commanded, &gt.tau_applied}) {
+    for (Eigen::Index i = 0; i < v->size(); ++i) Append((*v)[i], out);
+  }
+  for (size_t l = 0; l < gt.legs.size(); ++l) {
+    Append(gt.legs[l].in_contact ? 1.0 : 0.0, out);
+    Append3(gt.legs[l].f_I, out);
+    Append(gt.wheel_qd[static_cast<Eigen::Index>(l)], out);
+  }
+  Append(gt.positive_work, out);
+  out->push_back('\n');
+}
+
+GroundTruthLog::GroundTruthLog(const std::string& path, const RobotModel& model, int every_n_steps)
+    : every_n_steps_(every_n_steps < 1 ? 1 : every_n_steps) {
+  file_ = std::fopen(path.c_str(), "w");
+  if (file_ == nullptr)
+    throw std::runtime_error("cannot write the ground-truth log '" + path + "'");
+  const std::string header = Header(model);
+  std::fputs(header.c_str(), file_);
+  row_.reserve(4096);
+}
+
+GroundTruthLog::~GroundTruthLog() {
+  if (file_ != nullptr) std::fclose(file_);
+}
+
+void GroundTruthLog::Write(const GroundTruth& gt) {
+  if (gt.step % every_n_steps_ != 0) return;
+  row_.clear();
+  AppendRow(gt, &row_);
+  std::fwrite(row_.data(), 1, row_.size(), file_);
+}
+
+void GroundTruthLog::Flush() { std::fflush(file_); }
+
+}  // namespace skate::sim

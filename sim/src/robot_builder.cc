@@ -1,0 +1,344 @@
+#include "robot_builder.h"
+
+#include <urdf_parser/urdf_parser.h>
+
+#include <algorithm>
+#include <cmath>
+#include <set>
+#include <string>
+
+#include <Eigen/Eigenvalues>
+
+#include "skate/config/config_error.h"
+
+namespace skate::sim::internal {
+
+Eigen::Isometry3d ToEigen(const btTransform& X) {
+  Eigen::Isometry3d out = Eigen::Isometry3d::Identity();
+  const btMatrix3x3& R = X.getBasis();
+  for (int r = 0; r < 3; ++r) {
+    for (int c = 0; c < 3; ++c) out.linear()(r, c) = R[r][c];
+  }
+  out.translation() = ToEigen(X.getOrigin());
+  return out;
+}
+
+btTransform ToBullet(const Eigen::Isometry3d& X) {
+  btMatrix3x3 R;
+  for (int r = 0; r < 3; ++r) {
+    for (int c = 0; c < 3; ++c) R[r][c] = btScalar(X.linear()(r, c));
+  }
+  return btTransform(R, ToBullet(Eigen::Vector3d(X.translation())));
+}
+
+btQuaternion ToBullet(const Eigen::Matrix3d& R) {
+  const Eigen::Quaterniond q(R);
+  return btQuaternion(btScalar(q.x()), btScalar(q.y()), btScalar(q.z()), btScalar(q.w()));
+}
+
+namespace {
+
+// A Bullet link frame: the principal inertia frame K of a rigid body at its COM. Bullet takes
+// a diagonal inertia only; the URDF's thigh and shank tensors have off-diagonal terms, so the
+// frame is rotated onto the tensor's eigenvectors.
+struct Principal {
+  Eigen::Isometry3d X_BK{Eigen::Isometry3d::Identity()};  // in the body's own frame
+  Eigen::Vector3d I_K{Eigen::Vector3d::Zero()};           // diagonal inertia in K
+};
+
+Principal Diagonalize(double mass, const Eigen::Vector3d& p_BS, const Eigen::Matrix3d& I_S_B) {
+  Principal p;
+  p.X_BK.translation() = p_BS;
+  if (mass <= 0.0) return p;
+  const Eigen::Matrix3d I = 0.5 * (I_S_B + I_S_B.transpose());
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> solver(I);
+  Eigen::Matrix3d R = solver.eigenvectors();
+  // Keep the eigenvector order Eigen gives (ascending), but make a proper rotation.
+  if (R.determinant() < 0.0) R.col(2) = -R.col(2);
+  // An already diagonal tensor keeps its own axes (a blade's x must stay along the blade for
+  // the anisotropic friction, which Bullet applies in the collider = link frame).
+  const double off = I(0, 1) * I(0, 1) + I(0, 2) * I(0, 2) + I(1, 2) * I(1, 2);
+  if (off <= 1e-24 * (I.squaredNorm() + 1e-300)) {
+    p.I_K = I.diagonal();
+  } else {
+    p.X_BK.linear() = R;
+    p.I_K = solver.eigenvalues();
+  }
+  p.I_K = p.I_K.cwiseMax(0.0);
+  return p;
+}
+
+Eigen::Isometry3d ToIsometry(const urdf::Pose& pose) {
+  double x, y, z, w;
+  pose.rotation.getQuaternion(x, y, z, w);
+  Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
+  X.linear() = Eigen::Quaterniond(w, x, y, z).normalized().toRotationMatrix();
+  X.translation() = Eigen::Vector3d(pose.position.x, pose.position.y, pose.position.z);
+  return X;
+}
+
+std::unique_ptr<btCollisionShape> MakeUrdfShape(const std::string& file, const std::string& link,
+                                                const urdf::Geometry& g) {
+  switch (g.type) {
+    case urdf::Geometry::BOX: {
+      const auto& b = static_cast<const urdf::Box&>(g);
+      return std::make_unique<btBoxShape>(
+          btVector3(btScalar(b.dim.x / 2), btScalar(b.dim.y / 2), btScalar(b.dim.z / 2)));
+    }
+    case urdf::Geometry::CYLINDER: {
+      const auto& c = static_cast<const urdf::Cylinder&>(g);
+      // URDF cylinders lie along z.
+      return std::make_unique<btCylinderShapeZ>(
+          btVector3(btScalar(c.radius), btScalar(c.radius), btScalar(c.length / 2)));
+    }
+    case urdf::Geometry::SPHERE: {
+      const auto& s = static_cast<const urdf::Sphere&>(g);
+      return std::make_unique<btSphereShape>(btScalar(s.radius));
+    }
+    default:
+      throw ConfigError(file, 0, "<link name=\"" + link + "\">",
+                        "unsupported collision geometry: the simulator takes box, cylinder and "
+                        "sphere primitives (no meshes)");
+  }
+}
+
+// The blade: the circular segment of its arc (radius R about P's y axis, centre at P's origin)
+// below the chord at the blade's height, as a convex hull. The hull's margin lies outside its
+// points, so the points sit a margin inside the true surface.
+std::unique_ptr<btCollisionShape> MakeBladeShape(const SkatePrimitive& p) {
+  constexpr double kBladeHeight = 0.03;  // m, as the blade's inertia in the skate plugin
+  constexpr double kMargin = 0.001;
+  constexpr int kArcPoints = 41;  // odd: a vertex at the lowest point
+  const double R = p.radius;
+  const double h = std::min(kBladeHeight, R);
+  const double phi_height = std::acos(1.0 - h / R);
+  const double phi_length = p.length > 0.0 ? std::asin(std::min(1.0, 0.5 * p.length / R)) : 0.0;
+  const double phi_max = std::min(phi_height, phi_length > 0.0 ? phi_length : phi_height);
+  const double half_w = std::max(0.5 * p.width - kMargin, 0.25 * p.width);
+  const double r = R - kMargin;
+  auto hull = std::make_unique<btConvexHullShape>();
+  for (int i = 0; i < kArcPoints; ++i) {
+    const double phi = -phi_max + 2.0 * phi_max * i / (kArcPoints - 1);
+    for (double y : {-half_w, half_w}) {
+      hull->addPoint(
+          btVector3(btScalar(r * std::sin(phi)), btScalar(y), btScalar(-r * std::cos(phi))), false);
+    }
+  }
+  const double z_top = -R + h - kMargin;
+  const double x_top = r * std::sin(phi_max);
+  for (double x : {-x_top, x_top}) {
+    for (double y : {-half_w, half_w}) {
+      hull->addPoint(btVector3(btScalar(x), btScalar(y), btScalar(z_top)), false);
+    }
+  }
+  hull->recalcLocalAabb();
+  hull->setMargin(btScalar(kMargin));
+  return hull;
+}
+
+std::unique_ptr<btCollisionShape> MakeSkateShape(const SkatePrimitive& p) {
+  switch (p.kind) {
+    case SkatePrimitive::Kind::kWheel: {
+      auto wheel = std::make_unique<btCylinderShape>(
+          btVector3(btScalar(p.radius), btScalar(p.width / 2), btScalar(p.radius)));
+      // Bullet's cylinder keeps its outer size and rounds its edges by the margin; a small one
+      // keeps the narrow wheel's rim flat.
+      wheel->setMargin(btScalar(std::min(0.001, 0.25 * p.width)));
+      return wheel;
+    }
+    case SkatePrimitive::Kind::kBlade:
+      return MakeBladeShape(p);
+    case SkatePrimitive::Kind::kClaw:
+    case SkatePrimitive::Kind::kSphere:
+      return std::make_unique<btSphereShape>(btScalar(p.radius));
+    case SkatePrimitive::Kind::kMount:
+      break;
+  }
+  return nullptr;
+}
+
+void CheckPrimitive(const std::string& urdf_file, const SkatePrimitive& p) {
+  const std::string what = "skate primitive '" + p.name + "'";
+  auto fail = [&](const std::string& why) {
+    throw ConfigError(urdf_file, 0, "<skate>", what + ": " + why);
+  };
+  if (!(p.mass >= 0.0) || !std::isfinite(p.mass)) fail("expected a mass >= 0");
+  if (p.kind == SkatePrimitive::Kind::kMount) return;
+  if (!(p.radius > 0.0)) fail("expected a radius > 0");
+  if (p.kind == SkatePrimitive::Kind::kWheel && !(p.width > 0.0)) fail("expected a width > 0");
+  if (p.kind == SkatePrimitive::Kind::kBlade && !(p.width > 0.0)) fail("expected a thickness > 0");
+  if (!(p.friction >= 0.0)) fail("expected friction >= 0");
+  if ((p.anisotropic_friction.array() < 0.0).any() || (p.anisotropic_friction.array() > 1.0).any())
+    fail("expected anisotropic friction scales in [0, 1]");
+}
+
+}  // namespace
+
+BuiltRobot BuildRobot(const RobotModel& model, const SimRobotDescription& robot,
+                      const SimOptions& options) {
+  const std::string& file = robot.urdf_file;
+  const urdf::ModelInterfaceSharedPtr urdf_model = urdf::parseURDFFile(file);
+  if (!urdf_model) {
+    throw ConfigError(file, 0, "<robot>",
+                      "not a valid URDF (urdfdom rejected it; run check_urdf for details)");
+  }
+  for (const SkatePrimitive& p : robot.skate.primitives) CheckPrimitive(file, p);
+
+  BuiltRobot out;
+  const int num_joints = model.num_joints();
+  std::vector<const SkatePrimitive*> collider_primitives;
+  std::vector<int> collider_primitive_index;
+  for (size_t i = 0; i < robot.skate.primitives.size(); ++i) {
+    if (robot.skate.primitives[i].kind != SkatePrimitive::Kind::kMount) {
+      collider_primitives.push_back(&robot.skate.primitives[i]);
+      collider_primitive_index.push_back(static_cast<int>(i));
+    }
+  }
+  const int per_leg = static_cast<int>(collider_primitives.size());
+  const int num_links = num_joints + per_leg * model.num_legs();
+
+  std::vector<Principal> principal(model.bodies().size());
+  for (size_t k = 0; k < model.bodies().size(); ++k) {
+    const RobotBody& b = model.bodies()[k];
+    principal[k] = Diagonalize(b.mass, b.p_BkS_Bk, b.I_S_Bk);
+  }
+  out.X_BK0 = principal[0].X_BK;
+
+  const RobotBody& base = model.bodies()[0];
+  out.body = std::make_unique<btMultiBody>(num_links, btScalar(base.mass),
+                                           ToBullet(principal[0].I_K), /*fixedBase=*/false,
+                                           /*canSleep=*/false);
+  btMultiBody& mb = *out.body;
+  out.total_mass = base.mass;
+
+  // Joints: Bullet link j = model joint j = body j + 1; parents come first in the model order.
+  for (int j = 0; j < num_joints; ++j) {
+    const RobotJoint& joint = model.joints()[j];
+    const Principal& parent = principal[joint.parent];
+    const Principal& child = principal[joint.body];
+    const Eigen::Isometry3d X_KpJ = parent.X_BK.inverse() * joint.X_PJ;
+    const Eigen::Matrix3d& R_JK = child.X_BK.linear();
+    const Eigen::Matrix3d R_KKp = (X_KpJ.linear() * R_JK).transpose();
+    const Eigen::Vector3d axis_K = R_JK.transpose() * joint.axis_J;
+    const Eigen::Vector3d p_JK_K = R_JK.transpose() * child.X_BK.translation();
+    const double mass = model.bodies()[joint.body].mass;
+    mb.setupRevolute(j, btScalar(mass), ToBullet(child.I_K), joint.parent - 1, ToBullet(R_KKp),
+                     ToBullet(axis_K), ToBullet(Eigen::Vector3d(X_KpJ.translation())),
+                     ToBullet(p_JK_K), /*disableParentCollision=*/true);
+    out.total_mass += mass;
+  }
+
+  // Skate primitives: each a link of its own on the foot's body, frame = P (the primitive's
+  // principal axes, as the plugin gives its inertia in P).
+  out.wheel_of_leg.assign(model.num_legs(), -1);
+  int link = num_joints;
+  for (int l = 0; l < model.num_legs(); ++l) {
+    const RobotFrame& foot = model.frames()[model.legs()[l].foot_frame];
+    const Principal& parent = principal[foot.body];
+    for (int c = 0; c < per_leg; ++c, ++link) {
+      const SkatePrimitive& p = *collider_primitives[c];
+      const Eigen::Isometry3d X_KpP = parent.X_BK.inverse() * foot.X_BkF * p.X_FP;
+      const Eigen::Matrix3d R_PKp = X_KpP.linear().transpose();
+      const btVector3 inertia = ToBullet(Eigen::Vector3d(p.I_P_P.cwiseMax(0.0)));
+      if (p.kind == SkatePrimitive::Kind::kWheel) {
+        mb.setupRevolute(link, btScalar(p.mass), inertia, foot.body - 1, ToBullet(R_PKp),
+                         btVector3(0, 1, 0), ToBullet(Eigen::Vector3d(X_KpP.translation())),
+                         btVector3(0, 0, 0), /*disableParentCollision=*/true);
+        out.wheel_of_leg[l] = static_cast<int>(out.skate_links.size());
+      } else {
+        mb.setupFixed(link, btScalar(p.mass), inertia, foot.body - 1, ToBullet(R_PKp),
+                      ToBullet(Eigen::Vector3d(X_KpP.translation())), btVector3(0, 0, 0));
+      }
+      out.total_mass += p.mass;
+      SkateLink s;
+      s.leg = l;
+      s.primitive = collider_primitive_index[c];
+      s.kind = p.kind;
+      s.link = link;
+      s.radius = p.radius;
+      s.rolling_resistance = p.rolling_resistance;
+      out.skate_links.push_back(s);
+    }
+  }
+  mb.finalizeMultiDof();
+  // Bullet's defaults would add drag (0.04) and clamp every coordinate velocity at 100.
+  mb.setLinearDamping(0);
+  mb.setAngularDamping(0);
+  mb.setMaxCoordinateVelocity(btScalar(options.max_coordinate_velocity));
+  mb.setHasSelfCollision(options.self_collision);
+  mb.setUseGyroTerm(true);
+
+  // Robot link colliders from the URDF's collision primitives, foot links excepted (the skate
+  // replaces the foot sphere).
+  std::set<std::string> foot_links;
+  for (const LegConfig& leg : robot.legs) foot_links.insert(leg.foot_frame);
+  std::vector<std::unique_ptr<btCompoundShape>> compounds(model.bodies().size());
+  std::vector<std::shared_ptr<urdf::Link>> links;
+  urdf_model->getLinks(links);
+  // Sort by name: the compound's child order must not depend on urdfdom's map order.
+  std::sort(links.begin(), links.end(),
+            [](const auto& a, const auto& b) { return a->name < b->name; });
+  for (const auto& l : links) {
+    if (foot_links.count(l->name) != 0) continue;
+    const int f = model.FrameIndex(l->name);
+    if (f < 0) continue;
+    const RobotFrame& frame = model.frames()[f];
+    for (const urdf::CollisionSharedPtr& col : l->collision_array) {
+      if (!col || !col->geometry) continue;
+      auto& compound = compounds[frame.body];
+      if (!compound) compound = std::make_unique<btCompoundShape>(/*enableDynamicAabbTree=*/false);
+      const Eigen::Isometry3d X_KC =
+          principal[frame.body].X_BK.inverse() * frame.X_BkF * ToIsometry(col->origin);
+      out.shapes.push_back(MakeUrdfShape(file, l->name, *col->geometry));
+      compound->addChildShape(ToBullet(X_KC), out.shapes.back().get());
+    }
+  }
+  for (size_t k = 0; k < compounds.size(); ++k) {
+    if (!compounds[k]) continue;
+    const int link_index = static_cast<int>(k) - 1;
+    auto collider = std::make_unique<btMultiBodyLinkCollider>(&mb, link_index);
+    collider->setCollisionShape(compounds[k].get());
+    collider->setFriction(btScalar(options.body_friction));
+    collider->setRestitution(0);
+    collider->setUserIndex(-1);
+    collider->setUserIndex2(kRobotColliderTag);
+    if (link_index < 0) {
+      mb.setBaseCollider(collider.get());
+    } else {
+      mb.getLink(link_index).m_collider = collider.get();
+    }
+    out.colliders.push_back(std::move(collider));
+    out.shapes.push_back(std::move(compounds[k]));
+  }
+  for (size_t s = 0; s < out.skate_links.size(); ++s) {
+    SkateLink& sl = out.skate_links[s];
+    const SkatePrimitive& p = robot.skate.primitives[sl.primitive];
+    out.shapes.push_back(MakeSkateShape(p));
+    auto collider = std::make_unique<btMultiBodyLinkCollider>(&mb, sl.link);
+    collider->setCollisionShape(out.shapes.back().get());
+    collider->setFriction(btScalar(p.friction));
+    collider->setRestitution(0);
+    if (p.anisotropic_friction != Eigen::Vector3d::Ones()) {
+      // Scales the friction rows in the collider frame (= P: x along the blade).
+      collider->setAnisotropicFriction(ToBullet(p.anisotropic_friction),
+                                       btCollisionObject::CF_ANISOTROPIC_FRICTION);
+    }
+    collider->setUserIndex(static_cast<int>(s));
+    collider->setUserIndex2(kRobotColliderTag);
+    mb.getLink(sl.link).m_collider = collider.get();
+    sl.collider = collider.get();
+    out.colliders.push_back(std::move(collider));
+  }
+
+  // Joint limits: one constraint per limited joint (Bullet has no limits otherwise).
+  for (int j = 0; j < num_joints; ++j) {
+    const RobotJoint& joint = model.joints()[j];
+    if (joint.lower > -1e8 && joint.upper < 1e8) {
+      out.limits.push_back(std::make_unique<btMultiBodyJointLimitConstraint>(
+          &mb, j, btScalar(joint.lower), btScalar(joint.upper)));
+    }
+  }
+  return out;
+}
+
+}  // namespace skate::sim::internal

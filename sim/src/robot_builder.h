@@ -1,0 +1,62 @@
+#pragma once
+// URDF + skate geometry -> btMultiBody with colliders (there is no URDF importer in Debian's
+// Bullet; this follows the path of bullet3's URDF2Bullet.cpp).
+
+#include <memory>
+#include <vector>
+
+#include <btBulletDynamicsCommon.h>
+
+#include <BulletDynamics/Featherstone/btMultiBody.h>
+#include <BulletDynamics/Featherstone/btMultiBodyJointLimitConstraint.h>
+#include <BulletDynamics/Featherstone/btMultiBodyLinkCollider.h>
+
+#include "skate/model/robot_model.h"
+#include "skate/sim/simulator.h"
+
+namespace skate::sim::internal {
+
+// btCollisionObject::getUserIndex2() of every robot collider, to tell them from terrain.
+inline constexpr int kRobotColliderTag = 0x5ca7e;
+
+// A skate primitive with a collider, as its own link on the foot's body.
+struct SkateLink {
+  int leg{0};
+  int primitive{0};  // index into SkateGeometry::primitives
+  SkatePrimitive::Kind kind{SkatePrimitive::Kind::kSphere};
+  int link{0};  // Bullet link index
+  double radius{0.0};
+  double rolling_resistance{0.0};
+  btMultiBodyLinkCollider* collider{nullptr};
+};
+
+struct BuiltRobot {
+  std::unique_ptr<btMultiBody> body;
+  std::vector<std::unique_ptr<btCollisionShape>> shapes;
+  std::vector<std::unique_ptr<btMultiBodyLinkCollider>> colliders;
+  std::vector<std::unique_ptr<btMultiBodyJointLimitConstraint>> limits;
+  // Pose of each Bullet link frame (the body's principal inertia frame K at its COM) in the
+  // robot-model body frame it belongs to: index 0 = base, i + 1 = link i. Skate links: in F.
+  Eigen::Isometry3d X_BK0{Eigen::Isometry3d::Identity()};
+  std::vector<SkateLink> skate_links;
+  std::vector<int> wheel_of_leg;  // index into skate_links, -1 when the leg has no wheel
+  double total_mass{0.0};
+};
+
+// `rigid_model` is the robot model with only the skates' rigid, collider-free masses (kMount)
+// mounted: every primitive with a collider becomes a link of its own (a wheel on its passive
+// axle, a blade or claw rigid on the foot) carrying its own mass. Joint i of the model is
+// Bullet link i. The URDF collision of each leg's foot-frame link is replaced by the skate's
+// colliders. Throws ConfigError.
+BuiltRobot BuildRobot(const RobotModel& rigid_model, const SimRobotDescription& robot,
+                      const SimOptions& options);
+
+Eigen::Isometry3d ToEigen(const btTransform& X);
+btTransform ToBullet(const Eigen::Isometry3d& X);
+inline btVector3 ToBullet(const Eigen::Vector3d& v) {
+  return btVector3(btScalar(v.x()), btScalar(v.y()), btScalar(v.z()));
+}
+inline Eigen::Vector3d ToEigen(const btVector3& v) { return Eigen::Vector3d(v.x(), v.y(), v.z()); }
+btQuaternion ToBullet(const Eigen::Matrix3d& R);
+
+}  // namespace skate::sim::internal

@@ -1,0 +1,524 @@
+#include "skate/sim/simulator.h"
+
+#include <BulletCollision/CollisionDispatch/btManifoldResult.h>
+#include <BulletDynamics/Featherstone/btMultiBodyConstraintSolver.h>
+#include <BulletDynamics/Featherstone/btMultiBodyDynamicsWorld.h>
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+#include "robot_builder.h"
+#include "skate/config/config_error.h"
+#include "skate/robot_setup.h"
+#include "terrain.h"
+
+namespace skate::sim {
+
+SimRobotDescription SimRobotDescription::FromConfig(const RobotConfig& config,
+                                                    const SkateGeometry& skate) {
+  return SimRobotDescription{config.urdf_file, config.legs, skate};
+}
+
+namespace {
+
+using internal::ToBullet;
+using internal::ToEigen;
+
+// The friction of a contact pair is the lesser of the two surfaces' coefficients: each names
+// the most its material supports (a skate's claw 0.8 on a 0.8 floor is 0.8, a blade's 0.3
+// sideways stays 0.3, any skate on a μ 0.15 floor gets 0.15). Bullet's default multiplies them,
+// which would turn the frozen 0.8 / 0.8 pair into 0.64.
+btScalar MinFriction(const btCollisionObject* a, const btCollisionObject* b) {
+  return std::min(a->getFriction(), b->getFriction());
+}
+btScalar ZeroRestitution(const btCollisionObject*, const btCollisionObject*) { return 0; }
+
+std::vector<FrameMass> RigidMountMasses(const SkateGeometry& skate,
+                                        const std::vector<LegConfig>& legs) {
+  SkateGeometry mounts;
+  for (const SkatePrimitive& p : skate.primitives) {
+    if (p.kind == SkatePrimitive::Kind::kMount) mounts.primitives.push_back(p);
+  }
+  return SkateMasses(mounts, legs);
+}
+
+}  // namespace
+
+struct Simulator::Impl {
+  Impl()
+      : dispatcher(&collision_configuration),
+        world(&dispatcher, &broadphase, &solver, &collision_configuration) {}
+  ~Impl() {
+    // Bullet's world touches its objects when it dies: take them out first.
+    for (auto& c : robot.limits) world.removeMultiBodyConstraint(c.get());
+    if (robot.body) world.removeMultiBody(robot.body.get());
+    for (auto& c : robot.colliders) world.removeCollisionObject(c.get());
+    for (auto& o : terrain.objects) world.removeCollisionObject(o.get());
+  }
+
+  btDefaultCollisionConfiguration collision_configuration;
+  btCollisionDispatcher dispatcher;
+  btDbvtBroadphase broadphase;
+  btMultiBodyConstraintSolver solver;
+  btMultiBodyDynamicsWorld world;
+  internal::BuiltRobot robot;
+  internal::BuiltTerrain terrain;
+  Eigen::Vector3d g_I{0.0, 0.0, -9.81};
+
+  // Per-step workspace, sized once.
+  btAlignedObjectArray<btQuaternion> world_to_local;  // per link + 1 (0 = base)
+  btAlignedObjectArray<btVector3> local_origin;       // link COM in I
+  std::vector<btVector3> omega_local, vel_local;      // per link + 1, in the link frame
+  std::vector<double> link_mass;                      // per link + 1
+  std::vector<ActuatorLimits> limits;                 // per joint
+  std::vector<double> damping;                        // per joint
+  std::vector<double> skate_normal_force;             // per skate link, last step
+  Eigen::Vector3d v_IB_I_previous{Eigen::Vector3d::Zero()};
+
+  btMultiBody& mb() { return *robot.body; }
+  const btMultiBody& mb() const { return *robot.body; }
+  Eigen::Matrix3d R_IK(int index) const {  // index 0 = base, i + 1 = link i
+    const btQuaternion q = world_to_local[index].inverse();
+    return Eigen::Quaterniond(q.w(), q.x(), q.y(), q.z()).toRotationMatrix();
+  }
+  Eigen::Vector3d WorldAngularVelocity(int index) const {
+    return ToEigen(quatRotate(world_to_local[index].inverse(), omega_local[index]));
+  }
+  Eigen::Vector3d WorldComVelocity(int index) const {
+    return ToEigen(quatRotate(world_to_local[index].inverse(), vel_local[index]));
+  }
+  void UpdateKinematics() {
+    mb().forwardKinematics(world_to_local, local_origin);
+    mb().compTreeLinkVelocities(omega_local.data(), vel_local.data());
+  }
+};
+
+Simulator::Simulator(const SimRobotDescription& robot, const WorldDescription& world,
+                     const SimOptions& options)
+    : options_(options), impl_(std::make_unique<Impl>()), rng_(options.seed) {
+  if (!(options.physics_hz > 0.0) || !std::isfinite(options.physics_hz)) {
+    throw std::invalid_argument("SimOptions::physics_hz must be positive");
+  }
+  dt_ = 1.0 / options.physics_hz;
+  model_ = std::make_unique<RobotModel>(
+      RobotModel::FromUrdf(robot.urdf_file, robot.legs, SkateMasses(robot.skate, robot.legs)));
+  const RobotModel rigid_model =
+      RobotModel::FromUrdf(robot.urdf_file, robot.legs, RigidMountMasses(robot.skate, robot.legs));
+
+  gCalculateCombinedFrictionCallback = &MinFriction;
+  gCalculateCombinedRestitutionCallback = &ZeroRestitution;
+
+  skate_primitives_ = robot.skate.primitives;
+  Impl& m = *impl_;
+  m.robot = internal::BuildRobot(rigid_model, robot, options);
+  m.terrain = internal::BuildTerrain(world);
+  m.g_I = world.g_I;
+
+  btMultiBodyDynamicsWorld& w = m.world;
+  w.setGravity(ToBullet(world.g_I));
+  btContactSolverInfo& si = w.getSolverInfo();
+  si.m_numIterations = world.solver.iterations;
+  si.m_erp2 = btScalar(world.solver.contact_erp);
+  si.m_erp = btScalar(world.solver.joint_erp);
+  si.m_frictionERP = btScalar(world.solver.friction_erp);
+  si.m_globalCfm = btScalar(world.solver.cfm);
+  si.m_restitution = 0;
+  si.m_timeStep = btScalar(dt_);
+  // Two friction rows per contact. The implicit cone clips the lateral row of a blade aligned
+  // with a world axis to almost nothing (measured: a blade sliding sideways kept 1.15 of 2 m/s
+  // after 1 s); without it the rows form a pyramid and the blade's anisotropy holds at every
+  // yaw.
+  si.m_solverMode = SOLVER_USE_2_FRICTION_DIRECTIONS | SOLVER_DISABLE_IMPLICIT_CONE_FRICTION |
+                    SOLVER_SIMD | (world.solver.warmstart ? SOLVER_USE_WARMSTARTING : 0);
+
+  for (auto& o : m.terrain.objects) {
+    w.addCollisionObject(o.get(), btBroadphaseProxy::StaticFilter,
+                         btBroadphaseProxy::AllFilter ^ btBroadphaseProxy::StaticFilter);
+  }
+  // Robot colliders with the default filter against everything: the collision-object defaults
+  // would let a link fall through a static plane.
+  for (auto& c : m.robot.colliders) {
+    w.addCollisionObject(c.get(), btBroadphaseProxy::DefaultFilter, btBroadphaseProxy::AllFilter);
+  }
+  w.addMultiBody(m.robot.body.get());
+  for (auto& c : m.robot.limits) w.addMultiBodyConstraint(c.get());
+
+  const int n_links = m.mb().getNumLinks();
+  m.omega_local.assign(n_links + 1, btVector3(0, 0, 0));
+  m.vel_local.assign(n_links + 1, btVector3(0, 0, 0));
+  m.world_to_local.resize(n_links + 1);
+  m.local_origin.resize(n_links + 1);
+  m.link_mass.resize(n_links + 1);
+  m.link_mass[0] = m.mb().getBaseMass();
+  for (int i = 0; i < n_links; ++i) m.link_mass[i + 1] = m.mb().getLinkMass(i);
+  for (const RobotJoint& j : model_->joints()) {
+    m.limits.push_back({j.effort, j.velocity, options.actuator_knee_fraction});
+    m.damping.push_back(j.damping);
+  }
+  m.skate_normal_force.assign(m.robot.skate_links.size(), 0.0);
+
+  const int n = model_->num_joints();
+  command_.SizeFor(n);
+  for (JointMode& mode : command_.mode) mode = JointMode::kOff;
+  GroundTruth& gt = ground_truth_;
+  gt.q.setZero(n);
+  gt.qd.setZero(n);
+  gt.tau_commanded.setZero(n);
+  gt.tau_applied.setZero(n);
+  gt.wheel_qd.setZero(model_->num_legs());
+  gt.legs.resize(model_->num_legs());
+  for (LegGroundTruth& leg : gt.legs) {
+    leg.primitives.resize(robot.skate.primitives.size());
+    for (size_t p = 0; p < robot.skate.primitives.size(); ++p) {
+      leg.primitives[p].kind = robot.skate.primitives[p].kind;
+    }
+  }
+  velocity_monitor_.limit = options.max_coordinate_velocity;
+
+  // Per-run sensor biases, drawn first so they depend on the seed only.
+  if (options.imu.enabled) {
+    auto draw3 = [this](double s) {
+      return Eigen::Vector3d(s * normal_(rng_), s * normal_(rng_), s * normal_(rng_));
+    };
+    gyro_bias_ = draw3(options.imu.gyro_bias);
+    accel_bias_ = draw3(options.imu.accel_bias);
+    const Eigen::Vector3d tilt = draw3(options.imu.orientation_bias_tilt);
+    const double yaw = options.imu.orientation_bias_yaw * normal_(rng_);
+    q_bias_ = Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()) *
+              Eigen::AngleAxisd(tilt.x(), Eigen::Vector3d::UnitX()) *
+              Eigen::AngleAxisd(tilt.y(), Eigen::Vector3d::UnitY());
+  }
+
+  SetInitialState(NominalStance(0.0));
+}
+
+Simulator::~Simulator() = default;
+
+double Simulator::total_mass() const { return impl_->robot.total_mass; }
+
+double Simulator::StandingBaseHeight(const Eigen::VectorXd& q) const {
+  RobotData data = model_->MakeData();
+  model_->UpdateKinematics(Eigen::Isometry3d::Identity(), q, &data);
+  double lowest = 0.0;
+  bool any = false;
+  // Each primitive's lowest point on a horizontal ground.
+  for (const internal::SkateLink& s : impl_->robot.skate_links) {
+    // The claw is off the ground in stance: the rolling/gliding primitive or the sphere
+    // carries the robot.
+    if (s.kind == SkatePrimitive::Kind::kClaw) continue;
+    const SkatePrimitive& p = skate_primitives_[s.primitive];
+    const Eigen::Isometry3d X_BP =
+        model_->FramePose(data, model_->legs()[s.leg].foot_frame) * p.X_FP;
+    const Eigen::Vector3d c = X_BP.translation();
+    double z = c.z() - p.radius;
+    if (p.kind == SkatePrimitive::Kind::kWheel || p.kind == SkatePrimitive::Kind::kBlade) {
+      // A circle about P's y axis: its lowest point is r·|y_P × z| below the centre.
+      const double a_z = X_BP.linear().col(1).z();
+      z = c.z() - p.radius * std::sqrt(std::max(0.0, 1.0 - a_z * a_z));
+    }
+    lowest = any ? std::min(lowest, z) : z;
+    any = true;
+  }
+  return any ? -lowest : 0.0;
+}
+
+InitialState Simulator::NominalStance(double clearance) const {
+  InitialState s;
+  s.q = model_->NominalJointPositions();
+  s.p_IB_I = Eigen::Vector3d(0.0, 0.0, StandingBaseHeight(s.q) + clearance);
+  return s;
+}
+
+void Simulator::SetInitialState(const InitialState& state) {
+  if (started_) {
+    throw std::logic_error(
+        "Simulator::SetInitialState after the first Step: nothing but gravity, contacts and "
+        "joint torques may move the robot once it runs");
+  }
+  Impl& m = *impl_;
+  btMultiBody& mb = m.mb();
+  const int n = model_->num_joints();
+  const Eigen::VectorXd q = state.q.size() == 0 ? model_->NominalJointPositions() : state.q;
+  const Eigen::VectorXd qd = state.qd.size() == 0 ? Eigen::VectorXd::Zero(n) : state.qd;
+  if (q.size() != n || qd.size() != n) {
+    throw std::invalid_argument("InitialState: q and qd must have num_joints() entries");
+  }
+  Eigen::Isometry3d X_IB = Eigen::Isometry3d::Identity();
+  X_IB.linear() = state.q_IB.normalized().toRotationMatrix();
+  X_IB.translation() = state.p_IB_I;
+  const Eigen::Isometry3d X_IK0 = X_IB * m.robot.X_BK0;
+  mb.setBasePos(ToBullet(Eigen::Vector3d(X_IK0.translation())));
+  mb.setWorldToBaseRot(ToBullet(Eigen::Matrix3d(X_IK0.linear().transpose())));
+  const Eigen::Vector3d p_BK0_I = X_IK0.translation() - X_IB.translation();
+  mb.setBaseVel(ToBullet(Eigen::Vector3d(state.v_IB_I + state.w_IB_I.cross(p_BK0_I))));
+  mb.setBaseOmega(ToBullet(state.w_IB_I));
+  for (int j = 0; j < n; ++j) {
+    mb.setJointPos(j, btScalar(q[j]));
+    mb.setJointVel(j, btScalar(qd[j]));
+  }
+  for (const internal::SkateLink& s : m.robot.skate_links) {
+    if (s.kind == SkatePrimitive::Kind::kWheel) {
+      mb.setJointPos(s.link, 0);
+      mb.setJointVel(s.link, 0);
+    }
+  }
+  m.UpdateKinematics();
+  if (state.roll_wheels) {
+    // Spin each wheel so that its lowest point (on horizontal ground) does not slide along the
+    // rolling direction t = a × d (a the axle, d the up-direction in the wheel plane).
+    for (const internal::SkateLink& s : m.robot.skate_links) {
+      if (s.kind != SkatePrimitive::Kind::kWheel) continue;
+      const Eigen::Vector3d a = m.R_IK(s.link + 1).col(1);
+      const Eigen::Vector3d up = Eigen::Vector3d::UnitZ();
+      Eigen::Vector3d d = up - up.dot(a) * a;
+      if (d.norm() < 1e-6) continue;
+      d.normalize();
+      const Eigen::Vector3d t = a.cross(d);
+      const Eigen::Vector3d v_c = m.WorldComVelocity(s.link + 1);
+      const Eigen::Vector3d w_c = m.WorldAngularVelocity(s.link + 1);
+      mb.setJointVel(s.link, btScalar(t.dot(v_c - s.radius * w_c.cross(d)) / s.radius));
+    }
+    m.UpdateKinematics();
+  }
+  btAlignedObjectArray<btQuaternion> w2l;
+  btAlignedObjectArray<btVector3> origin;
+  mb.updateCollisionObjectWorldTransforms(w2l, origin);
+  std::fill(m.skate_normal_force.begin(), m.skate_normal_force.end(), 0.0);
+  UpdateGroundTruth();
+  m.v_IB_I_previous = ground_truth_.v_IB_I;
+  ground_truth_.a_IB_I.setZero();
+}
+
+void Simulator::SetCommand(const JointCommand& command) {
+  const auto n = static_cast<size_t>(model_->num_joints());
+  if (command.mode.size() != n || static_cast<size_t>(command.tau_ff.size()) != n ||
+      static_cast<size_t>(command.q_d.size()) != n ||
+      static_cast<size_t>(command.qd_d.size()) != n ||
+      static_cast<size_t>(command.kp.size()) != n || static_cast<size_t>(command.kd.size()) != n) {
+    throw std::invalid_argument(
+        "Simulator::SetCommand: every vector must have num_joints() entries");
+  }
+  command_.step = command.step;
+  std::copy(command.mode.begin(), command.mode.end(), command_.mode.begin());
+  command_.tau_ff = command.tau_ff;
+  command_.q_d = command.q_d;
+  command_.qd_d = command.qd_d;
+  command_.kp = command.kp;
+  command_.kd = command.kd;
+}
+
+void Simulator::Step() {
+  started_ = true;
+  Impl& m = *impl_;
+  btMultiBody& mb = m.mb();
+  GroundTruth& gt = ground_truth_;
+  const int n = model_->num_joints();
+
+  // The drives: PD at physics rate on the held command, then the torque-speed curve. Joint
+  // damping (URDF <dynamics damping>) is the joint's own loss, not the drive's output.
+  for (int j = 0; j < n; ++j) {
+    const double q = mb.getJointPos(j);
+    const double qd = mb.getJointVel(j);
+    const double tau = CommandedTorque(command_.mode[j], command_.tau_ff[j], command_.q_d[j],
+                                       command_.qd_d[j], command_.kp[j], command_.kd[j], q, qd);
+    if (!std::isfinite(command_.tau_ff[j] + command_.q_d[j] + command_.qd_d[j] + command_.kp[j] +
+                       command_.kd[j]) &&
+        command_.mode[j] != JointMode::kOff) {
+      ++non_finite_commands_;
+    }
+    const double tau_applied = SaturateTorque(tau, qd, m.limits[j]);
+    gt.tau_commanded[j] = tau;
+    gt.tau_applied[j] = tau_applied;
+    gt.positive_work += std::max(tau_applied * qd, 0.0) * dt_;
+    mb.addJointTorque(j, btScalar(tau_applied - m.damping[j] * qd));
+  }
+
+  // Rolling resistance: the ground's normal force N acts c_rr·r ahead of a rolling wheel's
+  // lowest point, a moment c_rr·N·r about the axle against the rolling. N is last step's
+  // contact normal force on the wheel (one step lag, 0.8 ms); below the smoothing rate the
+  // moment fades linearly so it never reverses a wheel.
+  for (size_t s = 0; s < m.robot.skate_links.size(); ++s) {
+    const internal::SkateLink& sl = m.robot.skate_links[s];
+    if (sl.kind != SkatePrimitive::Kind::kWheel || sl.rolling_resistance <= 0.0) continue;
+    const double normal = m.skate_normal_force[s];
+    if (normal <= 0.0) continue;
+    const Eigen::Vector3d a = m.R_IK(sl.link + 1).col(1);
+    const double w_roll = m.WorldAngularVelocity(sl.link + 1).dot(a);
+    const double fade = std::clamp(w_roll / options_.rolling_resistance_smoothing, -1.0, 1.0);
+    const double moment = -sl.rolling_resistance * normal * sl.radius * fade;
+    mb.addLinkTorque(sl.link, ToBullet(Eigen::Vector3d(moment * a)));
+  }
+
+  // Exactly one internal step of dt (maxSubSteps = 0): fixed-step accumulation could take 0
+  // or 2 substeps.
+  m.world.stepSimulation(btScalar(dt_), 0);
+
+  m.UpdateKinematics();
+  ++gt.step;
+  gt.time = static_cast<double>(gt.step) * dt_;
+  ReadContacts();
+  UpdateGroundTruth();
+  gt.a_IB_I = (gt.v_IB_I - m.v_IB_I_previous) / dt_;
+  m.v_IB_I_previous = gt.v_IB_I;
+
+  const btScalar* u = mb.getVelocityVector();
+  double max_u = 0.0;
+  for (int i = 0; i < 6 + mb.getNumDofs(); ++i) max_u = std::max(max_u, double(std::abs(u[i])));
+  velocity_monitor_.max_abs_seen = std::max(velocity_monitor_.max_abs_seen, max_u);
+  if (max_u > 0.5 * velocity_monitor_.limit) ++velocity_monitor_.near_limit_steps;
+}
+
+void Simulator::ReadContacts() {
+  Impl& m = *impl_;
+  GroundTruth& gt = ground_truth_;
+  gt.f_contact_I.setZero();
+  for (LegGroundTruth& leg : gt.legs) {
+    leg.in_contact = false;
+    leg.f_I.setZero();
+    for (PrimitiveContact& p : leg.primitives) {
+      p.in_contact = false;
+      p.f_I.setZero();
+      p.f_normal = 0.0;
+      p.n_I = Eigen::Vector3d::UnitZ();
+      p.p_I.setZero();
+    }
+  }
+  std::fill(m.skate_normal_force.begin(), m.skate_normal_force.end(), 0.0);
+  // Accumulate n·N and p·N in the outputs, normalised below.
+  const double inv_dt = 1.0 / dt_;
+  const int num_manifolds = m.dispatcher.getNumManifolds();
+  for (int i = 0; i < num_manifolds; ++i) {
+    const btPersistentManifold* manifold = m.dispatcher.getManifoldByIndexInternal(i);
+    const btCollisionObject* a = manifold->getBody0();
+    const btCollisionObject* b = manifold->getBody1();
+    const bool a_robot = a->getUserIndex2() == internal::kRobotColliderTag;
+    const bool b_robot = b->getUserIndex2() == internal::kRobotColliderTag;
+    if (a_robot == b_robot) continue;  // terrain-terrain, or self contact (off)
+    const btCollisionObject* robot_object = a_robot ? a : b;
+    // The solver pushes body 0 along +normal (the normal on B points towards A) and along
+    // +friction directions; body 1 gets the opposite.
+    const double sign = a_robot ? 1.0 : -1.0;
+    const int skate = robot_object->getUserIndex();
+    for (int c = 0; c < manifold->getNumContacts(); ++c) {
+      const btManifoldPoint& cp = manifold->getContactPoint(c);
+      const Eigen::Vector3d n_I = ToEigen(cp.m_normalWorldOnB);
+      const Eigen::Vector3d f_I = sign * inv_dt *
+                                  (cp.m_appliedImpulse * n_I +
+                                   cp.m_appliedImpulseLateral1 * ToEigen(cp.m_lateralFrictionDir1) +
+                                   cp.m_appliedImpulseLateral2 * ToEigen(cp.m_lateralFrictionDir2));
+      gt.f_contact_I += f_I;
+      if (skate < 0) continue;
+      const internal::SkateLink& sl = m.robot.skate_links[skate];
+      const double normal = cp.m_appliedImpulse * inv_dt;
+      m.skate_normal_force[skate] += normal;
+      PrimitiveContact& p = gt.legs[sl.leg].primitives[sl.primitive];
+      if (p.f_normal == 0.0) p.n_I.setZero();
+      p.f_I += f_I;
+      p.f_normal += normal;
+      p.n_I += normal * sign * n_I;
+      p.p_I += normal * ToEigen(cp.getPositionWorldOnB());
+    }
+  }
+  for (LegGroundTruth& leg : gt.legs) {
+    for (PrimitiveContact& p : leg.primitives) {
+      if (p.f_normal > 0.0) {
+        p.p_I /= p.f_normal;
+        if (p.n_I.norm() > 0.0) p.n_I.normalize();
+      } else {
+        p.n_I = Eigen::Vector3d::UnitZ();
+      }
+      p.in_contact = p.f_normal > options_.contact_force_threshold;
+      leg.f_I += p.f_I;
+      leg.in_contact = leg.in_contact || p.in_contact;
+    }
+  }
+}
+
+void Simulator::UpdateGroundTruth() {
+  Impl& m = *impl_;
+  const btMultiBody& mb = m.mb();
+  GroundTruth& gt = ground_truth_;
+  Eigen::Isometry3d X_IK0 = Eigen::Isometry3d::Identity();
+  X_IK0.linear() = m.R_IK(0);
+  X_IK0.translation() = ToEigen(mb.getBasePos());
+  const Eigen::Isometry3d X_IB = X_IK0 * m.robot.X_BK0.inverse();
+  gt.p_IB_I = X_IB.translation();
+  gt.q_IB = Eigen::Quaterniond(X_IB.linear()).normalized();
+  gt.w_IB_I = ToEigen(mb.getBaseOmega());
+  gt.v_IB_I = ToEigen(mb.getBaseVel()) + gt.w_IB_I.cross(gt.p_IB_I - X_IK0.translation());
+  const int n = model_->num_joints();
+  for (int j = 0; j < n; ++j) {
+    gt.q[j] = mb.getJointPos(j);
+    gt.qd[j] = mb.getJointVel(j);
+  }
+  for (int l = 0; l < model_->num_legs(); ++l) {
+    const int w = m.robot.wheel_of_leg[l];
+    gt.wheel_qd[l] = w < 0 ? 0.0 : mb.getJointVel(m.robot.skate_links[w].link);
+  }
+  Eigen::Vector3d mp = Eigen::Vector3d::Zero();
+  Eigen::Vector3d L = Eigen::Vector3d::Zero();
+  double mass = 0.0;
+  for (size_t i = 0; i < m.link_mass.size(); ++i) {
+    const double mi = m.link_mass[i];
+    mass += mi;
+    mp += mi * ToEigen(m.local_origin[static_cast<int>(i)]);
+    L += mi * m.WorldComVelocity(static_cast<int>(i));
+  }
+  gt.p_ICom_I = mp / mass;
+  gt.L_I = L;
+}
+
+Eigen::Isometry3d Simulator::PrimitivePose(int leg, int primitive) const {
+  for (const internal::SkateLink& s : impl_->robot.skate_links) {
+    if (s.leg == leg && s.primitive == primitive) {
+      Eigen::Isometry3d X_IP = Eigen::Isometry3d::Identity();
+      X_IP.linear() = impl_->R_IK(s.link + 1);
+      X_IP.translation() = ToEigen(impl_->local_origin[s.link + 1]);
+      return X_IP;
+    }
+  }
+  throw std::out_of_range("Simulator::PrimitivePose: no collider for that leg and primitive");
+}
+
+void Simulator::FillSensorFrame(std::int64_t control_step, SensorFrame* frame) {
+  const int n = model_->num_joints();
+  if (frame->q.size() != n) frame->SizeFor(n);
+  const GroundTruth& gt = ground_truth_;
+  frame->step = control_step;
+  frame->time = gt.time;
+  const EncoderNoise& e = options_.encoders;
+  for (int j = 0; j < n; ++j) {
+    frame->q[j] = gt.q[j] + (e.position > 0.0 ? e.position * normal_(rng_) : 0.0);
+    frame->qd[j] = gt.qd[j] + (e.velocity > 0.0 ? e.velocity * normal_(rng_) : 0.0);
+    frame->tau[j] = gt.tau_applied[j] + (e.torque > 0.0 ? e.torque * normal_(rng_) : 0.0);
+  }
+  const Eigen::Matrix3d R_BI = gt.q_IB.toRotationMatrix().transpose();
+  ImuSample& imu = frame->imu;
+  imu.q_IB = gt.q_IB;
+  imu.w_IB_B = R_BI * gt.w_IB_I;
+  imu.a_IB_B = R_BI * (gt.a_IB_I - impl_->g_I);  // specific force
+  const ImuNoise& noise = options_.imu;
+  if (noise.enabled) {
+    auto draw3 = [this](double s) {
+      return Eigen::Vector3d(s * normal_(rng_), s * normal_(rng_), s * normal_(rng_));
+    };
+    const Eigen::Vector3d dtheta = draw3(noise.orientation_noise);
+    const double angle = dtheta.norm();
+    const Eigen::Quaterniond q_noise =
+        angle > 0.0 ? Eigen::Quaterniond(Eigen::AngleAxisd(angle, dtheta / angle))
+                    : Eigen::Quaterniond::Identity();
+    imu.q_IB = (q_bias_ * gt.q_IB * q_noise).normalized();
+    imu.w_IB_B += gyro_bias_ + draw3(noise.gyro_noise);
+    imu.a_IB_B += accel_bias_ + draw3(noise.accel_noise);
+  }
+  frame->has_ground_truth = options_.sensor_ground_truth;
+  if (frame->has_ground_truth) {
+    frame->p_IB_I = gt.p_IB_I;
+    frame->q_IB = gt.q_IB;
+    frame->v_IB_I = gt.v_IB_I;
+    frame->w_IB_I = gt.w_IB_I;
+  }
+}
+
+}  // namespace skate::sim

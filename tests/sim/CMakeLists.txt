@@ -1,0 +1,8 @@
+# The simulator's physics core: fast checks (unit) and multi-second runs (integration).
+if(NOT TARGET skate::sim_physics)
+  return()
+endif()
+find_package(octomap REQUIRED)
+
+skate_add_test(sim_unit_test LABEL unit SOURCES sim_unit_test.cc LIBS skate::sim_physics)
+add_dependencies(sim_unit_test skate_skates)
