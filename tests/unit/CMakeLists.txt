@@ -12,3 +12,4 @@ target_include_directories(qp_test SYSTEM PRIVATE /usr/include/libalglib)
 skate_add_test(no_allocation_test LABEL unit
                SOURCES no_allocation_test.cc ../support/allocation_counter.cc)
 add_dependencies(no_allocation_test skate_skates skate_estimators skate_planners skate_controllers)
+add_subdirectory(dds)
