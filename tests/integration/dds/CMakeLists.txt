@@ -7,7 +7,7 @@ target_link_libraries(skate-dds-peer PRIVATE skate::transport)
 skate_set_warnings(skate-dds-peer)
 
 skate_add_test(dds_lockstep_test LABEL integration TIMEOUT 120
-  SOURCES dds_lockstep_test.cc
+  SOURCES dds_lockstep_test.cc ../../support/allocation_counter.cc
   LIBS skate::transport)
 add_dependencies(dds_lockstep_test skate-dds-peer)
 target_compile_definitions(dds_lockstep_test PRIVATE

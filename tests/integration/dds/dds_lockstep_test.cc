@@ -11,10 +11,12 @@
 #include <cstdio>
 #include <cstring>
 #include <limits>
+#include <optional>
 #include <string>
 #include <thread>
 #include <vector>
 
+#include "../../support/allocation_counter.h"
 #include "child_process.h"
 #include "lockstep_protocol.h"
 #include "skate/transport/endpoint.h"
@@ -73,9 +75,14 @@ TEST(DdsLockstep, TenThousandStepsInOrderNothingLost) {
   command.SizeFor(kTestJoints);
   expected.SizeFor(kTestJoints);
   const auto start = Clock::now();
+  std::int64_t allocations = 0;
   for (std::int64_t k = 0; k < kSteps; ++k) {
     FillSensors(7, k, &sensors);
+    // The per-step path (publish, wait, take, map) in this thread, after a warm-up.
+    std::optional<skate::test::AllocationCounter> counter;
+    if (k >= 100) counter.emplace();
     const WaitStatus status = link.Exchange(sensors, &command);
+    if (counter) allocations += counter->count();
     ASSERT_EQ(status, WaitStatus::kOk) << "step " << k << ": " << ToString(status);
     ComputeCommand(sensors, &expected);
     ASSERT_TRUE(SameCommand(command, expected)) << "step " << k;
@@ -88,6 +95,10 @@ TEST(DdsLockstep, TenThousandStepsInOrderNothingLost) {
   // A repeat is only expected around step 0 (see LockstepOptions::resend_period); each is
   // answered once, so at most that many stale answers.
   EXPECT_LE(link.commands().stale_dropped(), link.resends());
+  // Skate's own code allocates nothing per step (dds_mapping_test); what is counted here is
+  // Fast DDS 2.9 inside write() and, with data-sharing, take(). Reported, not asserted.
+  std::printf("heap allocations per step in Exchange (inside Fast DDS): %.1f\n",
+              static_cast<double>(allocations) / (kSteps - 100));
   EXPECT_EQ(host.WaitExit(seconds(10)), 0) << host.Output();
 }
 
