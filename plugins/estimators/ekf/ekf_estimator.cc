@@ -1,0 +1,197 @@
+// skate::EkfEstimator — the state estimator of the paper (Sec. V): leg-odometry EKF (IMU +
+// kinematics, glide direction left free), contact state from thresholded estimated contact
+// force, terrain plane by least squares through recent contacts, control frame C from it.
+
+#include <Eigen/Core>
+
+#include "leg_odometry_ekf.h"
+#include "skate/config/parameter_reader.h"
+#include "skate/math/plane_fit.h"
+#include "skate/model/robot_model.h"
+#include "skate/plugin/plugin_abi.h"
+#include "skate/plugin/skate_model.h"
+#include "skate/plugin/state_estimator.h"
+
+namespace skate::plugins::ekf {
+
+class EkfEstimator final : public StateEstimator {
+ public:
+  void Configure(const PluginContext& context) override {
+    model_ = context.model;
+    skate_ = context.skate;
+    const ParameterReader& p = *context.params;
+    if (model_->num_legs() > kMaxLegs) {
+      throw ConfigError(p.file(), p.line(), p.owner(),
+                        "at most " + std::to_string(kMaxLegs) + " legs are supported");
+    }
+    EkfNoise noise;
+    noise.accelerometer = p.GetDouble("accelerometer_noise", noise.accelerometer, 0.0, 10.0);
+    noise.gyro = p.GetDouble("gyro_noise", noise.gyro, 0.0, 10.0);
+    noise.accelerometer_bias =
+        p.GetDouble("accelerometer_bias_walk", noise.accelerometer_bias, 0.0, 1.0);
+    noise.gyro_bias = p.GetDouble("gyro_bias_walk", noise.gyro_bias, 0.0, 1.0);
+    noise.foot_stance = p.GetDouble("foot_stance_noise", noise.foot_stance, 1e-6, 1.0);
+    noise.foot_glide = p.GetDouble("foot_glide_noise", noise.foot_glide, 1e-6, 100.0);
+    noise.kinematics = p.GetDouble("kinematics_noise", noise.kinematics, 1e-6, 1.0);
+    gravity_ = p.GetDouble("gravity", 9.81, 0.0, 30.0, "m/s²");
+    ekf_.Configure(model_->num_legs(), noise, Eigen::Vector3d(0, 0, -gravity_));
+    contact_on_ = p.GetDouble("contact_force_on", 40.0, 0.0, 1e4, "N");
+    contact_off_ = p.GetDouble("contact_force_off", 20.0, 0.0, 1e4, "N");
+    initial_terrain_.offset = p.GetDouble("initial_terrain_height", 0.0, -100.0, 100.0, "m");
+    dt_default_ = context.control_period;
+    data_ = model_->MakeData();
+    J_.setZero(3, model_->num_velocities());
+    Q_.setZero(model_->num_velocities());
+    history_.setZero(3, kHistory);
+  }
+
+  void Activate() override {
+    initialized_ = false;
+    history_count_ = history_next_ = 0;
+    terrain_ = initial_terrain_;
+    for (bool& c : contact_) c = false;
+  }
+
+  UpdateStatus Update(const SensorFrame& sensors, const MotionPlan& plan,
+                      RobotState* state) noexcept override {
+    const RobotModel& model = *model_;
+    const int legs = model.num_legs();
+    if (!sensors.q.allFinite() || !sensors.qd.allFinite() || !sensors.imu.a_IB_B.allFinite() ||
+        !sensors.imu.w_IB_B.allFinite() || !sensors.imu.q_IB.coeffs().allFinite()) {
+      return UpdateStatus::Fault("non-finite sensor values");
+    }
+    if (!initialized_) Initialize(sensors);
+    const double dt = sensors.time > last_time_ ? sensors.time - last_time_ : dt_default_;
+    last_time_ = sensors.time;
+
+    // Kinematics at the prior pose; contact points and their glide directions.
+    Eigen::Isometry3d X_IB = Eigen::Isometry3d::Identity();
+    X_IB.linear() = ekf_.R_IB();
+    X_IB.translation() = ekf_.p_IB_I();
+    model.UpdateKinematics(X_IB, sensors.q, &data_);
+    model.GravityGeneralizedForce(data_, Eigen::Vector3d(0, 0, -gravity_), Q_);
+    for (int i = 0; i < legs; ++i) {
+      const RobotLeg& leg = model.legs()[i];
+      const LegPhase phase = plan.legs.empty() ? LegPhase::kStance : plan.legs[i].phase;
+      const ContactFrame cf =
+          skate_->ComputeContact(model.FramePose(data_, leg.foot_frame), X_IB.linear(), terrain_,
+                                 phase == LegPhase::kSwing ? LegPhase::kStance : phase);
+      p_BWi_B_[i] = X_IB.linear().transpose() * (cf.p_IWi_I - X_IB.translation());
+      glide_I_[i] =
+          skate_->GlidesIn(phase) ? Eigen::Vector3d(cf.R_IT.col(0)) : Eigen::Vector3d::Zero();
+      // Static contact force from the measured torques: τ = -J_jᵀ λ - Q_j(g).
+      model.PointJacobian(data_, model.frames()[leg.foot_frame].body, cf.p_IWi_I, J_);
+      const int n = static_cast<int>(leg.joints.size());
+      Eigen::Matrix<double, 3, Eigen::Dynamic, 0, 3, kMaxLegJoints> Jl(3, n);
+      Eigen::Matrix<double, Eigen::Dynamic, 1, 0, kMaxLegJoints, 1> rhs(n);
+      for (int k = 0; k < n; ++k) {
+        Jl.col(k) = J_.col(6 + leg.joints[k]);
+        rhs[k] = -(sensors.tau[leg.joints[k]] + Q_[6 + leg.joints[k]]);
+      }
+      // λ = (J Jᵀ + εI)⁻¹ J rhs, the least-squares solution of Jᵀ λ = rhs.
+      const Eigen::Matrix3d JJt = Jl * Jl.transpose() + 1e-6 * Eigen::Matrix3d::Identity();
+      force_I_[i] = JJt.ldlt().solve(Jl * rhs);
+      const double normal = force_I_[i].dot(terrain_.n_I);
+      const bool planned_swing = phase == LegPhase::kSwing;
+      contact_now_[i] =
+          !planned_swing && (contact_[i] ? normal > contact_off_ : normal > contact_on_);
+    }
+
+    ekf_.Predict(sensors.imu.a_IB_B, sensors.imu.w_IB_B, dt, contact_now_, glide_I_);
+    for (int i = 0; i < legs; ++i) {
+      if (!contact_now_[i]) {
+        contact_[i] = false;
+        continue;
+      }
+      if (!contact_[i]) {
+        ekf_.ResetContact(i, p_BWi_B_[i]);
+        RememberContact(ekf_.p_IWi_I(i));
+      } else {
+        ekf_.UpdateContact(i, p_BWi_B_[i]);
+      }
+      contact_[i] = true;
+    }
+    if (!ekf_.healthy()) return UpdateStatus::Fault("state estimate diverged (non-finite)");
+
+    // Terrain through recent contacts, refreshed every 0.1 s.
+    if (sensors.time - last_terrain_sample_ >= 0.1) {
+      last_terrain_sample_ = sensors.time;
+      for (int i = 0; i < legs; ++i) {
+        if (contact_[i]) RememberContact(ekf_.p_IWi_I(i));
+      }
+      FitPlane(history_.leftCols(history_count_), Eigen::Vector3d::UnitZ(), &terrain_);
+    }
+
+    state->step = sensors.step;
+    state->time = sensors.time;
+    state->p_IB_I = ekf_.p_IB_I();
+    state->q_IB = ekf_.q_IB();
+    state->v_IB_I = ekf_.v_IB_I();
+    state->w_IB_I = ekf_.R_IB() * (sensors.imu.w_IB_B - ekf_.gyro_bias());
+    state->q = sensors.q;
+    state->qd = sensors.qd;
+    for (int i = 0; i < legs; ++i) {
+      state->in_contact[i] = contact_[i] ? 1 : 0;
+      state->f_Wi_I[i] = force_I_[i];
+    }
+    state->terrain = terrain_;
+    state->R_IC = ControlFrameRotation(terrain_.n_I, ekf_.R_IB());
+    return UpdateStatus::Ok();
+  }
+
+ private:
+  static constexpr int kHistory = 12;
+
+  void Initialize(const SensorFrame& sensors) {
+    // Orientation from the IMU; height from the kinematics, contacts on the initial terrain.
+    Eigen::Isometry3d X_IB = Eigen::Isometry3d::Identity();
+    X_IB.linear() = sensors.imu.q_IB.normalized().toRotationMatrix();
+    model_->UpdateKinematics(X_IB, sensors.q, &data_);
+    double lowest = 0.0;
+    for (int i = 0; i < model_->num_legs(); ++i) {
+      const ContactFrame cf =
+          skate_->ComputeContact(model_->FramePose(data_, model_->legs()[i].foot_frame),
+                                 X_IB.linear(), terrain_, LegPhase::kStance);
+      p_IWi_I_[i] = cf.p_IWi_I;
+      lowest = std::min(lowest, cf.p_IWi_I.z());
+    }
+    const Eigen::Vector3d p_IB_I(0.0, 0.0, initial_terrain_.offset - lowest);
+    for (int i = 0; i < model_->num_legs(); ++i) p_IWi_I_[i] += p_IB_I;
+    ekf_.Reset(p_IB_I, sensors.imu.q_IB, p_IWi_I_);
+    last_time_ = sensors.time;
+    last_terrain_sample_ = sensors.time;
+    initialized_ = true;
+  }
+
+  void RememberContact(const Eigen::Vector3d& p) {
+    history_.col(history_next_) = p;
+    history_next_ = (history_next_ + 1) % kHistory;
+    history_count_ = std::min(history_count_ + 1, kHistory);
+  }
+
+  const RobotModel* model_{nullptr};
+  const SkateModel* skate_{nullptr};
+  LegOdometryEkf ekf_;
+  RobotData data_;
+  Eigen::MatrixXd J_;
+  Eigen::VectorXd Q_;
+  double gravity_{9.81};
+  double contact_on_{40.0}, contact_off_{20.0};
+  double dt_default_{0.0025};
+  TerrainPlane initial_terrain_, terrain_;
+  bool initialized_{false};
+  double last_time_{0.0}, last_terrain_sample_{0.0};
+  bool contact_[kMaxLegs] = {};
+  bool contact_now_[kMaxLegs] = {};
+  Eigen::Vector3d p_BWi_B_[kMaxLegs];
+  Eigen::Vector3d p_IWi_I_[kMaxLegs];
+  Eigen::Vector3d glide_I_[kMaxLegs];
+  Eigen::Vector3d force_I_[kMaxLegs];
+  Eigen::Matrix3Xd history_;
+  int history_count_{0}, history_next_{0};
+};
+
+}  // namespace skate::plugins::ekf
+
+SKATE_PLUGIN_LIBRARY("skate_ekf",
+                     SKATE_PLUGIN_CLASS(skate::plugins::ekf::EkfEstimator, "skate::EkfEstimator"))

@@ -1,0 +1,125 @@
+#include "leg_odometry_ekf.h"
+
+#include <cmath>
+
+#include "skate/math/so3.h"
+
+namespace skate::plugins::ekf {
+
+// Error state: [δp δv δθ δb_a δb_g δp_1 … δp_n], orientation error on the right (body frame):
+// R = R̂ Exp(δθ).
+namespace {
+constexpr int kP = 0, kV = 3, kTheta = 6, kBa = 9, kBg = 12;
+}
+
+void LegOdometryEkf::Configure(int num_legs, const EkfNoise& noise, const Eigen::Vector3d& g_I) {
+  num_legs_ = num_legs;
+  n_ = 15 + 3 * num_legs;
+  noise_ = noise;
+  g_I_ = g_I;
+  P_.setZero(n_, n_);
+  F_.setZero(n_, n_);
+  Q_.setZero(n_, n_);
+  Reset(Eigen::Vector3d::Zero(), Eigen::Quaterniond::Identity(), nullptr);
+}
+
+void LegOdometryEkf::Reset(const Eigen::Vector3d& p_IB_I, const Eigen::Quaterniond& q_IB,
+                           const Eigen::Vector3d* p_IWi_I) {
+  p_ = p_IB_I;
+  v_.setZero();
+  R_ = q_IB.normalized().toRotationMatrix();
+  b_a_.setZero();
+  b_g_.setZero();
+  for (int i = 0; i < num_legs_; ++i) feet_[i] = p_IWi_I ? p_IWi_I[i] : p_IB_I;
+  P_.setZero();
+  P_.diagonal().segment<3>(kP).setConstant(1e-4);
+  P_.diagonal().segment<3>(kV).setConstant(1e-2);
+  P_.diagonal().segment<3>(kTheta).setConstant(1e-3);
+  P_.diagonal().segment<3>(kBa).setConstant(1e-2);
+  P_.diagonal().segment<3>(kBg).setConstant(1e-4);
+  for (int i = 0; i < num_legs_; ++i) P_.diagonal().segment<3>(Foot(i)).setConstant(1e-4);
+}
+
+void LegOdometryEkf::Predict(const Eigen::Vector3d& f_meas_B, const Eigen::Vector3d& w_meas_B,
+                             double dt, const bool* in_contact, const Eigen::Vector3d* glide_I) {
+  const Eigen::Vector3d f_B = f_meas_B - b_a_;
+  const Eigen::Vector3d w_B = w_meas_B - b_g_;
+  const Eigen::Vector3d a_I = R_ * f_B + g_I_;
+  // F before the state moves (linearised at the prior).
+  F_.setIdentity();
+  F_.block<3, 3>(kP, kV).diagonal().setConstant(dt);
+  F_.block<3, 3>(kV, kTheta) = -R_ * Skew(f_B) * dt;
+  F_.block<3, 3>(kV, kBa) = -R_ * dt;
+  F_.block<3, 3>(kTheta, kTheta) = QuaternionExp(-w_B * dt).toRotationMatrix();
+  F_.block<3, 3>(kTheta, kBg).diagonal().setConstant(-dt);
+
+  p_ += v_ * dt + 0.5 * a_I * dt * dt;
+  v_ += a_I * dt;
+  R_ = R_ * QuaternionExp(w_B * dt).toRotationMatrix();
+  // Keep R orthonormal against round-off.
+  const Eigen::Quaterniond q(R_);
+  R_ = q.normalized().toRotationMatrix();
+
+  Q_.setZero();
+  Q_.diagonal().segment<3>(kV).setConstant(noise_.accelerometer * noise_.accelerometer * dt);
+  Q_.diagonal().segment<3>(kTheta).setConstant(noise_.gyro * noise_.gyro * dt);
+  Q_.diagonal().segment<3>(kBa).setConstant(noise_.accelerometer_bias * noise_.accelerometer_bias *
+                                            dt);
+  Q_.diagonal().segment<3>(kBg).setConstant(noise_.gyro_bias * noise_.gyro_bias * dt);
+  for (int i = 0; i < num_legs_; ++i) {
+    Eigen::Matrix3d q_foot;
+    if (!in_contact[i]) {
+      q_foot = Eigen::Matrix3d::Identity() * noise_.foot_swing * noise_.foot_swing * dt;
+    } else {
+      const Eigen::Vector3d& s = glide_I[i];  // zero for a planted foot
+      q_foot = noise_.foot_stance * noise_.foot_stance * dt * Eigen::Matrix3d::Identity() +
+               noise_.foot_glide * noise_.foot_glide * dt * s * s.transpose();
+    }
+    Q_.block<3, 3>(Foot(i), Foot(i)) = q_foot;
+  }
+  P_ = F_ * P_ * F_.transpose() + Q_;
+}
+
+void LegOdometryEkf::UpdateContact(int leg, const Eigen::Vector3d& p_BWi_B) {
+  const Eigen::Vector3d d_I = feet_[leg] - p_;
+  const Eigen::Vector3d predicted_B = R_.transpose() * d_I;
+  const Eigen::Vector3d residual = p_BWi_B - predicted_B;
+  // H: ∂/∂δp = -Rᵀ, ∂/∂δθ = [Rᵀ d]×, ∂/∂δp_i = Rᵀ.
+  Eigen::Matrix<double, 3, Eigen::Dynamic, 0, 3, kMaxState> H;
+  H.setZero(3, n_);
+  H.block<3, 3>(0, kP) = -R_.transpose();
+  H.block<3, 3>(0, kTheta) = Skew(predicted_B);
+  H.block<3, 3>(0, Foot(leg)) = R_.transpose();
+  const Eigen::Matrix<double, Eigen::Dynamic, 3, 0, kMaxState, 3> PHt = P_ * H.transpose();
+  Eigen::Matrix3d S = H * PHt;
+  S.diagonal().array() += noise_.kinematics * noise_.kinematics;
+  const Eigen::Matrix<double, Eigen::Dynamic, 3, 0, kMaxState, 3> K = PHt * S.inverse();
+  const Eigen::Matrix<double, Eigen::Dynamic, 1, 0, kMaxState, 1> dx = K * residual;
+  p_ += dx.segment<3>(kP);
+  v_ += dx.segment<3>(kV);
+  R_ = R_ * QuaternionExp(dx.segment<3>(kTheta)).toRotationMatrix();
+  b_a_ += dx.segment<3>(kBa);
+  b_g_ += dx.segment<3>(kBg);
+  for (int i = 0; i < num_legs_; ++i) feet_[i] += dx.segment<3>(Foot(i));
+  P_ -= K * H * P_;
+  P_ = 0.5 * (P_ + P_.transpose());
+}
+
+void LegOdometryEkf::ResetContact(int leg, const Eigen::Vector3d& p_BWi_B) {
+  feet_[leg] = p_ + R_ * p_BWi_B;
+  const int f = Foot(leg);
+  P_.block(f, 0, 3, n_).setZero();
+  P_.block(0, f, n_, 3).setZero();
+  // The new anchor inherits the torso's position uncertainty plus the kinematics'.
+  P_.block<3, 3>(f, f) = P_.block<3, 3>(kP, kP);
+  P_.block<3, 3>(f, f).diagonal().array() += noise_.kinematics * noise_.kinematics;
+  P_.block<3, 3>(f, kP) = P_.block<3, 3>(kP, kP);
+  P_.block<3, 3>(kP, f) = P_.block<3, 3>(kP, kP);
+}
+
+bool LegOdometryEkf::healthy() const {
+  return p_.allFinite() && v_.allFinite() && R_.allFinite() && P_.allFinite() &&
+         (P_.diagonal().array() >= 0.0).all();
+}
+
+}  // namespace skate::plugins::ekf

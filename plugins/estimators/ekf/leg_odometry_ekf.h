@@ -1,0 +1,65 @@
+#pragma once
+// An error-state EKF fusing the IMU and leg kinematics (as in Bloesch et al., the estimator the
+// paper uses): state = base position p, velocity v, orientation R (I ← B), each contact point's
+// position p_i, accelerometer and gyro biases. The IMU drives the prediction; each loaded
+// contact's kinematically measured position relative to the torso is the measurement. A contact
+// is held stationary except along its glide direction, whose process noise is large: the glide
+// component of the velocity is left to the IMU, as in the paper.
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+
+namespace skate::plugins::ekf {
+
+inline constexpr int kMaxLegs = 8;
+inline constexpr int kMaxState = 15 + 3 * kMaxLegs;
+
+struct EkfNoise {
+  double accelerometer{0.05};       // m/s²/√Hz
+  double gyro{0.005};               // rad/s/√Hz
+  double accelerometer_bias{1e-3};  // m/s³/√Hz random walk
+  double gyro_bias{1e-4};           // rad/s²/√Hz
+  double foot_stance{0.002};        // m/√Hz, a planted (or across-glide) contact
+  double foot_glide{2.0};           // m/√Hz, along a skate's glide: effectively free
+  double foot_swing{10.0};          // m/√Hz, a leg in the air
+  double kinematics{0.005};         // m, contact position from joint encoders
+};
+
+class LegOdometryEkf {
+ public:
+  using StateCov = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, kMaxState, kMaxState>;
+
+  void Configure(int num_legs, const EkfNoise& noise, const Eigen::Vector3d& g_I);
+  // Starts from a pose and contacts (world positions), at rest, with zero biases.
+  void Reset(const Eigen::Vector3d& p_IB_I, const Eigen::Quaterniond& q_IB,
+             const Eigen::Vector3d* p_IWi_I);
+  // IMU prediction over dt. f_B: specific force, w_B: angular rate (both measured, in B).
+  void Predict(const Eigen::Vector3d& f_B, const Eigen::Vector3d& w_B, double dt,
+               const bool* in_contact, const Eigen::Vector3d* glide_I);
+  // Kinematic measurement of leg i's contact relative to the torso, in B.
+  void UpdateContact(int leg, const Eigen::Vector3d& p_BWi_B);
+  // Re-anchors a leg's contact state at touch-down (decorrelated, large uncertainty).
+  void ResetContact(int leg, const Eigen::Vector3d& p_BWi_B);
+
+  const Eigen::Vector3d& p_IB_I() const { return p_; }
+  const Eigen::Vector3d& v_IB_I() const { return v_; }
+  Eigen::Quaterniond q_IB() const { return Eigen::Quaterniond(R_); }
+  const Eigen::Matrix3d& R_IB() const { return R_; }
+  const Eigen::Vector3d& p_IWi_I(int leg) const { return feet_[leg]; }
+  const Eigen::Vector3d& gyro_bias() const { return b_g_; }
+  const StateCov& covariance() const { return P_; }
+  bool healthy() const;
+
+ private:
+  int Foot(int leg) const { return 15 + 3 * leg; }
+  int n_{15};
+  int num_legs_{0};
+  EkfNoise noise_;
+  Eigen::Vector3d g_I_{0.0, 0.0, -9.81};
+  Eigen::Vector3d p_, v_, b_a_, b_g_;
+  Eigen::Matrix3d R_;
+  Eigen::Vector3d feet_[kMaxLegs];
+  StateCov P_, F_, Q_;
+};
+
+}  // namespace skate::plugins::ekf

@@ -1,0 +1,257 @@
+// skate::SkatingPlanner — the paper's skating motion planner (Sec. III-B..D): hind legs
+// alternate push and swing while the front legs glide (backward skating mirrors the roles);
+// quintic-spline torso motion that leans toward the pushing leg before the push and into the
+// next support triangle before lift-off, constant height above the terrain; the push moves the
+// claw back along the glide over the push time; the swing returns the leg to nominal on a
+// quintic; speed from the operator command sets the push length; small turns by yawing the
+// torso while gliding.
+
+#include <algorithm>
+#include <cmath>
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+
+#include "skate/config/parameter_reader.h"
+#include "skate/math/quintic_spline.h"
+#include "skate/model/robot_model.h"
+#include "skate/plugin/motion_planner.h"
+#include "skate/plugin/plugin_abi.h"
+#include "skate/plugin/skate_model.h"
+#include "skating_gait.h"
+
+namespace skate::plugins::skating {
+
+class SkatingPlanner final : public MotionPlanner {
+ public:
+  void Configure(const PluginContext& context) override {
+    const RobotModel& model = *context.model;
+    const ParameterReader& p = *context.params;
+    if (model.num_legs() != 4) {
+      throw ConfigError(p.file(), p.line(), p.owner(),
+                        "the skating gait needs four legs (front pair, hind pair); the robot has " +
+                            std::to_string(model.num_legs()));
+    }
+    dt_ = context.control_period;
+    timing_.push = p.GetDouble("push_duration", timing_.push, 0.05, 5.0, "s");
+    timing_.swing = p.GetDouble("swing_duration", timing_.swing, 0.05, 5.0, "s");
+    timing_.glide = p.GetDouble("glide_duration", timing_.glide, 0.0, 10.0, "s");
+    timing_.startup = p.GetDouble("startup_duration", timing_.startup, 0.05, 10.0, "s");
+    lean_ = p.GetDouble("lean", 0.05, 0.0, 0.3, "m");
+    swing_height_ = p.GetDouble("swing_height", 0.06, 0.0, 0.3, "m");
+    push_length_nominal_ = p.GetDouble("push_length", 0.14, 0.0, 0.5, "m");
+    push_length_max_ = p.GetDouble("push_length_max", 0.22, 0.0, 0.6, "m");
+    speed_gain_ = p.GetDouble("speed_gain", 0.3, 0.0, 10.0, "s");
+    max_speed_ = p.GetDouble("max_speed", 1.0, 0.0, 5.0, "m/s");
+    max_yaw_rate_ = p.GetDouble("max_yaw_rate", 0.3, 0.0, 3.0, "rad/s");
+    // Legs by role: front = the two with the larger x in the nominal stance.
+    RobotData data = model.MakeData();
+    model.UpdateKinematics(Eigen::Isometry3d::Identity(), model.NominalJointPositions(), &data);
+    double lowest = 0.0;
+    for (int i = 0; i < 4; ++i) {
+      const Eigen::Isometry3d X_BF = model.FramePose(data, model.legs()[i].foot_frame);
+      nominal_p_BWi_[i] =
+          context.skate
+              ->ComputeContact(X_BF, Eigen::Matrix3d::Identity(), TerrainPlane{}, LegPhase::kStance)
+              .p_IWi_I;
+      lowest = std::min(lowest, nominal_p_BWi_[i].z());
+    }
+    height_ = p.GetDouble("height", -lowest, 0.05, 3.0, "m");
+    int order[4] = {0, 1, 2, 3};
+    std::sort(order, order + 4,
+              [&](int a, int b) { return nominal_p_BWi_[a].x() > nominal_p_BWi_[b].x(); });
+    // front = order[0..1], hind = order[2..3]; within each pair, left (larger y) first.
+    auto left_first = [&](int a, int b) {
+      return nominal_p_BWi_[a].y() >= nominal_p_BWi_[b].y() ? std::pair{a, b} : std::pair{b, a};
+    };
+    std::tie(front_[0], front_[1]) = left_first(order[0], order[1]);
+    std::tie(hind_[0], hind_[1]) = left_first(order[2], order[3]);
+  }
+
+  void Activate() override { initialized_ = false; }
+
+  UpdateStatus Update(const RobotState& state, const OperatorCommand& command,
+                      MotionPlan* plan) noexcept override {
+    const Eigen::Matrix3d R_CI = state.R_IC.transpose();
+    const Eigen::Vector3d n_I = state.terrain.n_I;
+    const double t = state.time;
+    if (!initialized_) Initialize(state, state.q_IB.toRotationMatrix());
+
+    // The operator command, bounded.
+    const bool skating =
+        command.mode == SkateMode::kSkateForward || command.mode == SkateMode::kSkateBackward;
+    const bool backward = command.mode == SkateMode::kSkateBackward;
+    const double v_cmd = std::clamp(std::abs(command.v_forward), 0.0, max_speed_);
+    const double yaw_rate = std::clamp(command.yaw_rate, -max_yaw_rate_, max_yaw_rate_);
+
+    // The path: a line through o_ along heading ψ_d, kept under the torso (no along-track
+    // error: the push, not a virtual force, propels the robot).
+    const Eigen::Vector3d p_IB_I = state.p_IB_I;
+    heading_ += yaw_rate * dt_;
+    const Eigen::Vector3d h_I = HeadingOnTerrain(heading_, n_I);
+    const Eigen::Vector3d l_I = n_I.cross(h_I);
+    origin_I_ += h_I * h_I.dot(p_IB_I - origin_I_);
+    const double v_along = h_I.dot(state.v_IB_I) * (backward ? -1.0 : 1.0);
+
+    // Gait schedule.
+    if (skating && gait_start_ < 0.0) gait_start_ = t;
+    if (!skating && gait_start_ >= 0.0 && current_.segment != GaitSegment::kSwing)
+      gait_start_ = -1.0;
+    GaitPoint g;
+    if (gait_start_ >= 0.0) {
+      g = LocateInGait(timing_, t - gait_start_);
+    } else {
+      g.segment = GaitSegment::kGlide;
+      g.segment_duration = 1.0;
+      g.half_cycle_index = -2;  // standing
+    }
+    const bool new_segment =
+        g.segment != current_.segment || g.half_cycle_index != current_.half_cycle_index;
+    if (new_segment) BeginSegment(g, v_cmd, v_along, backward, t);
+    current_ = g;
+    const double ts = t - segment_start_;
+
+    // Torso: lateral lean on a quintic, constant height along the terrain normal.
+    const SplinePoint y = lateral_.Evaluate(ts - lateral_delay_);
+    Eigen::Vector3d p_ref_I = origin_I_ + y.x * l_I;
+    p_ref_I += (height_ - state.terrain.Height(p_ref_I)) * n_I;
+    plan->step = state.step;
+    plan->p_IB_C = R_CI * p_ref_I;
+    plan->v_IB_C = R_CI * (h_I * h_I.dot(state.v_IB_I) + y.v * l_I);
+    plan->a_IB_C = R_CI * (y.a * l_I);
+    Eigen::Matrix3d R_IBd;
+    R_IBd.col(0) = h_I;
+    R_IBd.col(1) = l_I;
+    R_IBd.col(2) = n_I;
+    plan->q_CB = Eigen::Quaterniond(R_CI * R_IBd);
+    plan->w_IB_C = R_CI * (yaw_rate * n_I);
+
+    // Legs: nominal glide for all, then the pushing/swinging one.
+    for (int i = 0; i < 4; ++i) {
+      LegReference& leg = plan->legs[i];
+      leg.phase = LegPhase::kStance;
+      leg.phase_progress = 0.0;
+      leg.p_BWi_C = nominal_p_BWi_[i];
+      leg.p_BWi_C.y() -= y.x;  // the feet stay put while the torso leans
+      leg.v_BWi_C.setZero();
+    }
+    if (active_leg_ >= 0) {
+      LegReference& leg = plan->legs[active_leg_];
+      leg.phase_progress = std::clamp(ts / g.segment_duration, 0.0, 1.0);
+      if (g.segment == GaitSegment::kPush) {
+        leg.phase = LegPhase::kPush;
+        const SplinePoint x = push_.Evaluate(ts);
+        leg.p_BWi_C.x() = x.x;
+        leg.v_BWi_C.x() = x.v;
+      } else if (g.segment == GaitSegment::kSwing) {
+        leg.phase = LegPhase::kSwing;
+        const SplinePoint x = swing_x_.Evaluate(ts);
+        const double half = 0.5 * g.segment_duration;
+        const SplinePoint z = ts < half ? swing_up_.Evaluate(ts) : swing_down_.Evaluate(ts - half);
+        leg.p_BWi_C.x() = x.x;
+        leg.v_BWi_C.x() = x.v;
+        leg.p_BWi_C.z() = nominal_p_BWi_[active_leg_].z() + z.x;
+        leg.v_BWi_C.z() = z.v;
+      }
+    }
+    return UpdateStatus::Ok();
+  }
+
+ private:
+  static Eigen::Vector3d HeadingOnTerrain(double heading, const Eigen::Vector3d& n_I) {
+    const Eigen::Vector3d h(std::cos(heading), std::sin(heading), 0.0);
+    Eigen::Vector3d p = h - h.dot(n_I) * n_I;
+    return p.normalized();
+  }
+
+  void Initialize(const RobotState& state, const Eigen::Matrix3d& R_IB) {
+    origin_I_ = state.p_IB_I;
+    heading_ = std::atan2(R_IB(1, 0), R_IB(0, 0));
+    lateral_ = QuinticSegment({0.0, 0.0, 0.0}, {0.0, 0.0, 0.0}, 1.0);
+    current_ = GaitPoint{};
+    current_.half_cycle_index = -3;
+    gait_start_ = -1.0;
+    segment_start_ = state.time;
+    active_leg_ = -1;
+    initialized_ = true;
+  }
+
+  // Plans the splines of a segment that starts now.
+  void BeginSegment(const GaitPoint& g, double v_cmd, double v_along, bool backward, double t) {
+    const SplinePoint y_now = lateral_.Evaluate(t - segment_start_ - lateral_delay_);
+    segment_start_ = t;
+    const int* pushers = backward ? front_ : hind_;
+    const int side = g.pushing_side;
+    // Lean toward the pushing side: left legs have +y.
+    const double toward = side == 0 ? lean_ : -lean_;
+    double y_target = 0.0;
+    active_leg_ = -1;
+    switch (g.segment) {
+      case GaitSegment::kStartup:
+        y_target = lean_;  // toward the first pusher (left)
+        break;
+      case GaitSegment::kPush: {
+        active_leg_ = pushers[side];
+        // Hold the lean through the push, then move into the triangle of the other three.
+        y_target = -toward;
+        const double direction = backward ? 1.0 : -1.0;  // contact moves against the travel
+        const double length = std::clamp(push_length_nominal_ + speed_gain_ * (v_cmd - v_along),
+                                         0.0, push_length_max_) *
+                              (v_cmd > 0.0 ? 1.0 : 0.0);
+        const double x0 = nominal_p_BWi_[active_leg_].x();
+        push_ =
+            QuinticSegment({x0, 0.0, 0.0}, {x0 + direction * length, 0.0, 0.0}, g.segment_duration);
+        push_end_x_ = x0 + direction * length;
+        break;
+      }
+      case GaitSegment::kSwing: {
+        active_leg_ = pushers[side];
+        y_target = -toward;
+        const double x0 = push_end_x_;
+        swing_x_ = QuinticSegment({x0, 0.0, 0.0}, {nominal_p_BWi_[active_leg_].x(), 0.0, 0.0},
+                                  g.segment_duration);
+        const double half = 0.5 * g.segment_duration;
+        swing_up_ = QuinticSegment({0.0, 0.0, 0.0}, {swing_height_, 0.0, 0.0}, half);
+        swing_down_ = QuinticSegment({swing_height_, 0.0, 0.0}, {0.0, 0.0, 0.0}, half);
+        break;
+      }
+      case GaitSegment::kGlide:
+        // Standing (no gait): back to the middle; in the gait: keep leaning toward the next
+        // pusher, where the torso already is.
+        y_target = g.half_cycle_index == -2 ? 0.0 : -toward;
+        break;
+    }
+    // During a push the torso holds its lean for the first half (the pushing leg carries more
+    // normal force), then shifts into the support triangle: the spline starts late (a
+    // segment evaluated before its start holds its start point, at rest).
+    lateral_delay_ = g.segment == GaitSegment::kPush ? 0.5 * g.segment_duration : 0.0;
+    lateral_ = QuinticSegment({y_now.x, 0.0, 0.0}, {y_target, 0.0, 0.0},
+                              std::max(g.segment_duration - lateral_delay_, dt_));
+  }
+
+  GaitTiming timing_;
+  double dt_{0.0025};
+  double lean_{0.05}, swing_height_{0.06};
+  double push_length_nominal_{0.14}, push_length_max_{0.22}, speed_gain_{0.3};
+  double max_speed_{1.0}, max_yaw_rate_{0.3};
+  double height_{0.5};
+  Eigen::Vector3d nominal_p_BWi_[4];
+  int front_[2] = {0, 1};
+  int hind_[2] = {2, 3};
+  bool initialized_{false};
+  Eigen::Vector3d origin_I_{Eigen::Vector3d::Zero()};
+  double heading_{0.0};
+  double gait_start_{-1.0};
+  double segment_start_{0.0};
+  double lateral_delay_{0.0};
+  GaitPoint current_;
+  int active_leg_{-1};
+  QuinticSegment lateral_, push_, swing_x_, swing_up_, swing_down_;
+  double push_end_x_{0.0};
+};
+
+}  // namespace skate::plugins::skating
+
+SKATE_PLUGIN_LIBRARY("skate_skating_planner",
+                     SKATE_PLUGIN_CLASS(skate::plugins::skating::SkatingPlanner,
+                                        "skate::SkatingPlanner"))
