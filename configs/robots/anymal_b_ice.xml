@@ -16,10 +16,7 @@
     <param name="friction_across" value="0.3"/>
     <param name="mu_lateral" value="0.25"/>
   </skate>
-  <estimator class="skate::GroundTruthEstimator"/>
-  <planner class="skate::StandPlanner"/>
-  <controller class="skate::JointPdController">
-    <param name="kp" value="200"/>
-    <param name="kd" value="5"/>
-  </controller>
+  <estimator class="skate::EkfEstimator"/>
+  <planner class="skate::SkatingPlanner"/>
+  <controller class="skate::VmcController"/>
 </skate_robot>

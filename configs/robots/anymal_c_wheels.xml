@@ -16,10 +16,7 @@
     <param name="mu_lateral" value="0.5"/>
     <param name="mu_push" value="0.6"/>
   </skate>
-  <estimator class="skate::GroundTruthEstimator"/>
-  <planner class="skate::StandPlanner"/>
-  <controller class="skate::JointPdController">
-    <param name="kp" value="200"/>
-    <param name="kd" value="5"/>
-  </controller>
+  <estimator class="skate::EkfEstimator"/>
+  <planner class="skate::SkatingPlanner"/>
+  <controller class="skate::VmcController"/>
 </skate_robot>

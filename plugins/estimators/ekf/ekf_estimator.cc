@@ -37,8 +37,10 @@ class EkfEstimator final : public StateEstimator {
     ekf_.Configure(model_->num_legs(), noise, Eigen::Vector3d(0, 0, -gravity_));
     contact_on_ = p.GetDouble("contact_force_on", 40.0, 0.0, 1e4, "N");
     contact_off_ = p.GetDouble("contact_force_off", 20.0, 0.0, 1e4, "N");
+    claw_force_ = p.GetDouble("claw_force", 15.0, 0.0, 1e4, "N");
     initial_terrain_.offset = p.GetDouble("initial_terrain_height", 0.0, -100.0, 100.0, "m");
     dt_default_ = context.control_period;
+    on_skates_ = skate_->GlidesIn(LegPhase::kStance);
     data_ = model_->MakeData();
     J_.setZero(3, model_->num_velocities());
     Q_.setZero(model_->num_velocities());
@@ -50,6 +52,7 @@ class EkfEstimator final : public StateEstimator {
     history_count_ = history_next_ = 0;
     terrain_ = initial_terrain_;
     for (bool& c : contact_) c = false;
+    for (LegPhase& p : phase_) p = LegPhase::kStance;
   }
 
   UpdateStatus Update(const SensorFrame& sensors, const MotionPlan& plan,
@@ -77,8 +80,6 @@ class EkfEstimator final : public StateEstimator {
           skate_->ComputeContact(model.FramePose(data_, leg.foot_frame), X_IB.linear(), terrain_,
                                  phase == LegPhase::kSwing ? LegPhase::kStance : phase);
       p_BWi_B_[i] = X_IB.linear().transpose() * (cf.p_IWi_I - X_IB.translation());
-      glide_I_[i] =
-          skate_->GlidesIn(phase) ? Eigen::Vector3d(cf.R_IT.col(0)) : Eigen::Vector3d::Zero();
       // Static contact force from the measured torques: τ = -J_jᵀ λ - Q_j(g).
       model.PointJacobian(data_, model.frames()[leg.foot_frame].body, cf.p_IWi_I, J_);
       const int n = static_cast<int>(leg.joints.size());
@@ -93,6 +94,12 @@ class EkfEstimator final : public StateEstimator {
       force_I_[i] = JJt.ldlt().solve(Jl * rhs);
       const double normal = force_I_[i].dot(terrain_.n_I);
       const bool planned_swing = phase == LegPhase::kSwing;
+      // On skates a contact is free along its glide — unless it is a push whose claw has bitten
+      // (it pushes along the glide): a rolling wheel must not be taken for a planted claw.
+      const Eigen::Vector3d s_I = cf.R_IT.col(0);
+      const bool claw_bitten =
+          phase == LegPhase::kPush && std::abs(force_I_[i].dot(s_I)) > claw_force_;
+      glide_I_[i] = on_skates_ && !claw_bitten ? s_I : Eigen::Vector3d::Zero();
       contact_now_[i] =
           !planned_swing && (contact_[i] ? normal > contact_off_ : normal > contact_on_);
     }
@@ -103,7 +110,9 @@ class EkfEstimator final : public StateEstimator {
         contact_[i] = false;
         continue;
       }
-      if (!contact_[i]) {
+      // A new contact, or the same leg touching with another part (wheel -> claw at a push):
+      // a new point on the ground.
+      if (!contact_[i] || phase_[i] != PhaseOf(plan, i)) {
         ekf_.ResetContact(i, p_BWi_B_[i]);
         RememberContact(ekf_.p_IWi_I(i));
       } else {
@@ -111,6 +120,7 @@ class EkfEstimator final : public StateEstimator {
       }
       contact_[i] = true;
     }
+    for (int i = 0; i < legs; ++i) phase_[i] = PhaseOf(plan, i);
     if (!ekf_.healthy()) return UpdateStatus::Fault("state estimate diverged (non-finite)");
 
     // Terrain through recent contacts, refreshed every 0.1 s.
@@ -141,6 +151,10 @@ class EkfEstimator final : public StateEstimator {
 
  private:
   static constexpr int kHistory = 12;
+
+  static LegPhase PhaseOf(const MotionPlan& plan, int leg) {
+    return plan.legs.empty() ? LegPhase::kStance : plan.legs[leg].phase;
+  }
 
   void Initialize(const SensorFrame& sensors) {
     // Orientation from the IMU; height from the kinematics, contacts on the initial terrain.
@@ -176,13 +190,15 @@ class EkfEstimator final : public StateEstimator {
   Eigen::MatrixXd J_;
   Eigen::VectorXd Q_;
   double gravity_{9.81};
-  double contact_on_{40.0}, contact_off_{20.0};
+  double contact_on_{40.0}, contact_off_{20.0}, claw_force_{15.0};
   double dt_default_{0.0025};
+  bool on_skates_{true};
   TerrainPlane initial_terrain_, terrain_;
   bool initialized_{false};
   double last_time_{0.0}, last_terrain_sample_{0.0};
   bool contact_[kMaxLegs] = {};
   bool contact_now_[kMaxLegs] = {};
+  LegPhase phase_[kMaxLegs] = {};
   Eigen::Vector3d p_BWi_B_[kMaxLegs];
   Eigen::Vector3d p_IWi_I_[kMaxLegs];
   Eigen::Vector3d glide_I_[kMaxLegs];

@@ -107,19 +107,19 @@ void LegOdometryEkf::UpdateContact(int leg, const Eigen::Vector3d& p_BWi_B) {
 
 void LegOdometryEkf::ResetContact(int leg, const Eigen::Vector3d& p_BWi_B) {
   feet_[leg] = p_ + R_ * p_BWi_B;
+  // The new anchor is the torso position plus a kinematic offset: it is correlated with every
+  // state exactly as the position is (orientation's lever arm neglected), plus its own noise.
+  // Copying the position's row and column keeps P positive semi-definite.
   const int f = Foot(leg);
-  P_.block(f, 0, 3, n_).setZero();
-  P_.block(0, f, n_, 3).setZero();
-  // The new anchor inherits the torso's position uncertainty plus the kinematics'.
+  P_.block(f, 0, 3, n_) = P_.block(kP, 0, 3, n_);
+  P_.block(0, f, n_, 3) = P_.block(0, kP, n_, 3);
   P_.block<3, 3>(f, f) = P_.block<3, 3>(kP, kP);
   P_.block<3, 3>(f, f).diagonal().array() += noise_.kinematics * noise_.kinematics;
-  P_.block<3, 3>(f, kP) = P_.block<3, 3>(kP, kP);
-  P_.block<3, 3>(kP, f) = P_.block<3, 3>(kP, kP);
 }
 
 bool LegOdometryEkf::healthy() const {
   return p_.allFinite() && v_.allFinite() && R_.allFinite() && P_.allFinite() &&
-         (P_.diagonal().array() >= 0.0).all();
+         (P_.diagonal().array() > -1e-9).all();
 }
 
 }  // namespace skate::plugins::ekf
