@@ -6,3 +6,8 @@ find_package(octomap REQUIRED)
 
 skate_add_test(sim_unit_test LABEL unit SOURCES sim_unit_test.cc LIBS skate::sim_physics)
 add_dependencies(sim_unit_test skate_skates)
+
+skate_add_test(sim_physics_test LABEL integration TIMEOUT 300
+  SOURCES sim_physics_test.cc LIBS skate::sim_physics ${OCTOMAP_LIBRARIES})
+target_include_directories(sim_physics_test SYSTEM PRIVATE ${OCTOMAP_INCLUDE_DIRS})
+add_dependencies(sim_physics_test skate_skates)

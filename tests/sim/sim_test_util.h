@@ -72,6 +72,44 @@ inline JointCommand PdCommand(const Eigen::VectorXd& q_d, double kp, double kd) 
   return c;
 }
 
+// Feed-forward joint torques that hold the robot's weight in the stance q with the base level:
+// vertical foot forces that balance the weight about the COM (least norm), mapped through the
+// foot Jacobians, plus the legs' own gravity. With them a joint PD holds the stance without
+// sagging.
+inline Eigen::VectorXd StanceFeedForward(const RobotModel& model, const Eigen::VectorXd& q,
+                                         const Eigen::Vector3d& g_I = {0.0, 0.0, -9.81}) {
+  RobotData data = model.MakeData();
+  model.UpdateKinematics(Eigen::Isometry3d::Identity(), q, &data);
+  const int n_legs = model.num_legs();
+  const Eigen::Vector3d com = model.CenterOfMass(data);
+  const double weight = -model.total_mass() * g_I.z();
+  Eigen::MatrixXd A(3, n_legs);
+  std::vector<Eigen::Vector3d> feet;
+  for (int l = 0; l < n_legs; ++l) {
+    feet.push_back(model.FramePose(data, model.legs()[l].foot_frame).translation());
+    A.col(l) << 1.0, feet.back().x() - com.x(), feet.back().y() - com.y();
+  }
+  const Eigen::Vector3d b(weight, 0.0, 0.0);
+  const Eigen::VectorXd f = A.transpose() * (A * A.transpose()).ldlt().solve(b);
+  Eigen::VectorXd generalized = Eigen::VectorXd::Zero(model.num_velocities());
+  model.GravityGeneralizedForce(data, g_I, generalized);
+  Eigen::MatrixXd J(3, model.num_velocities());
+  for (int l = 0; l < n_legs; ++l) {
+    const int body = model.frames()[model.legs()[l].foot_frame].body;
+    model.PointJacobian(data, body, feet[l], J);
+    generalized += J.transpose() * Eigen::Vector3d(0.0, 0.0, f[l]);
+  }
+  // Statics: τ + Σ J_Wiᵀ f_i + τ_g = 0 on the joint rows.
+  return -generalized.tail(model.num_joints());
+}
+
+inline JointCommand StanceCommand(const RobotModel& model, double kp = 200.0, double kd = 5.0) {
+  const Eigen::VectorXd q = model.NominalJointPositions();
+  JointCommand c = PdCommand(q, kp, kd);
+  c.tau_ff = StanceFeedForward(model, q);
+  return c;
+}
+
 inline SimOptions QuietOptions(double physics_hz = 1200.0) {
   SimOptions o;
   o.physics_hz = physics_hz;
