@@ -1,2 +1,2 @@
-
+add_subdirectory(sim)
 add_subdirectory(dds)
