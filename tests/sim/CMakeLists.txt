@@ -11,3 +11,7 @@ skate_add_test(sim_physics_test LABEL integration TIMEOUT 300
   SOURCES sim_physics_test.cc LIBS skate::sim_physics ${OCTOMAP_LIBRARIES})
 target_include_directories(sim_physics_test SYSTEM PRIVATE ${OCTOMAP_INCLUDE_DIRS})
 add_dependencies(sim_physics_test skate_skates)
+
+skate_add_test(sim_allocation_test LABEL unit
+  SOURCES sim_allocation_test.cc ../support/allocation_counter.cc LIBS skate::sim_physics)
+add_dependencies(sim_allocation_test skate_skates)
