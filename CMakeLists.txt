@@ -52,6 +52,7 @@ find_package(fastrtps 2.9 REQUIRED)
 # ---- parts ---------------------------------------------------------------------------------
 add_subdirectory(core)
 add_subdirectory(idl)
+add_subdirectory(core/host)
 add_subdirectory(plugins)
 add_subdirectory(sim)
 if(SKATE_BUILD_TOOLS)

@@ -11,6 +11,7 @@ add_library(skate_core SHARED
   src/plugin_loader.cc
   src/quintic_spline.cc
   src/robot_config.cc
+  src/scenario_config.cc
   src/robot_model.cc
   src/robot_setup.cc
   src/types.cc

@@ -32,3 +32,10 @@ skate_set_warnings(skate_sim_physics)
 install(TARGETS skate_sim_physics
   LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
+
+# skate-sim: physics + DDS transport; never estimator, planner or controller code.
+find_package(CLI11 CONFIG REQUIRED)
+add_executable(skate-sim app/sim_main.cc)
+target_link_libraries(skate-sim PRIVATE skate::sim_physics skate::transport CLI11::CLI11)
+skate_set_warnings(skate-sim)
+install(TARGETS skate-sim RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
