@@ -29,7 +29,9 @@ std::string GroundTruthLog::Header(const RobotModel& model) {
     for (const RobotJoint& j : model.joints()) h += "," + std::string(what) + "_" + j.name;
   }
   for (const RobotLeg& leg : model.legs()) {
-    for (const char* what : {"contact", "f_x", "f_y", "f_z", "wheel_qd"}) {
+    // glide_fn / claw_fn: normal force on the rolling-gliding part (wheel, blade or foot
+    // sphere) and on the claw, so a report can tell a glide from a push.
+    for (const char* what : {"contact", "f_x", "f_y", "f_z", "wheel_qd", "glide_fn", "claw_fn"}) {
       h += "," + leg.name + "_" + what;
     }
   }
@@ -54,6 +56,12 @@ void GroundTruthLog::AppendRow(const GroundTruth& gt, std::string* out) {
     Append(gt.legs[l].in_contact ? 1.0 : 0.0, out);
     Append3(gt.legs[l].f_I, out);
     Append(gt.wheel_qd[static_cast<Eigen::Index>(l)], out);
+    double glide = 0.0, claw = 0.0;
+    for (const PrimitiveContact& c : gt.legs[l].primitives) {
+      (c.kind == SkatePrimitive::Kind::kClaw ? claw : glide) += c.f_normal;
+    }
+    Append(glide, out);
+    Append(claw, out);
   }
   Append(gt.positive_work, out);
   out->push_back('\n');

@@ -21,7 +21,18 @@ int main(int argc, char** argv) {
       "plugins", "List plugin libraries found (SKATE_PLUGIN_PATH, then the install directory)");
   plugins->add_flag("-v,--verbose", verbose, "Also show build info");
 
+  skate::tools::RunOptions run_options;
+  CLI::App* run = app.add_subcommand(
+      "run", "Run a scenario headless: skate-sim + skate-host over DDS, then its pass criteria");
+  run->add_option("scenario", run_options.scenario, "Scenario XML")->required();
+  run->add_option("--report", run_options.report, "Report folder (default report/<name>)");
+  run->add_option("--domain", run_options.domain, "DDS domain (default 100 + pid % 100)")
+      ->check(CLI::Range(0, 232));
+  run->add_option("--seed", run_options.seed, "Override the scenario's seed");
+  run->add_flag("-q,--quiet", run_options.quiet, "Only the JSON summary");
+
   CLI11_PARSE(app, argc, argv);
+  if (run->parsed()) return skate::tools::RunScenario(run_options);
   if (check->parsed()) return skate::tools::RunCheck(config);
   if (plugins->parsed()) return skate::tools::RunPlugins(verbose);
   return 2;

@@ -1,0 +1,238 @@
+#include "run_metrics.h"
+
+#include <cmath>
+#include <fstream>
+#include <sstream>
+
+#include <Eigen/Geometry>
+
+#include "csv_table.h"
+#include "skate/math/plane_fit.h"
+
+namespace skate::tools {
+namespace {
+
+struct Rms {
+  double sum{0.0};
+  long n{0};
+  void Add(double e) {
+    sum += e * e;
+    ++n;
+  }
+  double value() const { return n ? std::sqrt(sum / static_cast<double>(n)) : 0.0; }
+};
+
+Eigen::Quaterniond Quat(const CsvTable& t, size_t r, int w) {
+  return Eigen::Quaterniond(t.At(r, w), t.At(r, w + 1), t.At(r, w + 2), t.At(r, w + 3))
+      .normalized();
+}
+
+void RollPitch(const Eigen::Matrix3d& R, double* roll, double* pitch) {
+  *roll = std::atan2(R(2, 1), R(2, 2));
+  *pitch = std::asin(std::clamp(-R(2, 0), -1.0, 1.0));
+}
+
+double Heading(const Eigen::Matrix3d& R) { return std::atan2(R(1, 0), R(0, 0)); }
+
+// A few numbers from a flat JSON object written by skate-host / skate-sim.
+double JsonNumber(const std::string& file, const std::string& key, double fallback) {
+  std::ifstream in(file);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  const std::string text = ss.str();
+  const size_t at = text.find("\"" + key + "\":");
+  if (at == std::string::npos) return fallback;
+  return std::strtod(text.c_str() + at + key.size() + 3, nullptr);
+}
+
+}  // namespace
+
+RunMetrics ComputeRunMetrics(const RunInfo& info) {
+  const CsvTable gt = CsvTable::Load(info.report_dir + "/ground_truth.csv");
+  const CsvTable est = CsvTable::Load(info.report_dir + "/estimate.csv");
+  const CsvTable plan = CsvTable::Load(info.report_dir + "/plan.csv");
+  RunMetrics m;
+  auto& v = m.values;
+  const size_t n = gt.rows();
+  if (n < 2) throw std::runtime_error(gt.file() + ": fewer than two rows");
+  const int substeps = static_cast<int>(std::lround(info.physics_hz / info.control_hz));
+  const int c_t = gt.Column("time"), c_x = gt.Column("p_IB_x"), c_y = gt.Column("p_IB_y"),
+            c_z = gt.Column("p_IB_z"), c_q = gt.Column("q_IB_w"), c_vx = gt.Column("v_IB_x"),
+            c_fc = gt.Column("f_contact_x"), c_work = gt.Column("positive_work"),
+            c_comx = gt.Column("com_x");
+  const int legs = static_cast<int>(info.legs.size());
+
+  // Falls, from the truth at the physics rate.
+  const double z0 = gt.At(0, c_z);
+  double max_height_dev = 0, max_roll_pitch = 0, max_other_contact = 0;
+  for (size_t r = 0; r < n; ++r) {
+    const Eigen::Matrix3d R = Quat(gt, r, c_q).toRotationMatrix();
+    double roll, pitch;
+    RollPitch(R, &roll, &pitch);
+    max_roll_pitch = std::max({max_roll_pitch, std::abs(roll), std::abs(pitch)});
+    max_height_dev = std::max(max_height_dev, std::abs(gt.At(r, c_z) - z0));
+    Eigen::Vector3d other(gt.At(r, c_fc), gt.At(r, c_fc + 1), gt.At(r, c_fc + 2));
+    for (const std::string& leg : info.legs) {
+      const int c = gt.Column(leg + "_f_x");
+      other -= Eigen::Vector3d(gt.At(r, c), gt.At(r, c + 1), gt.At(r, c + 2));
+    }
+    max_other_contact = std::max(max_other_contact, other.norm());
+  }
+  v["height_deviation"] = max_height_dev;
+  v["roll_pitch"] = max_roll_pitch;
+  v["non_skate_contact_force"] = max_other_contact;
+  if (max_height_dev > 0.08) m.fell_reason = "base height left ±0.08 m of nominal";
+  if (max_roll_pitch > 0.25) m.fell_reason = "|roll| or |pitch| above 0.25 rad";
+  if (max_other_contact > 5.0) m.fell_reason = "something other than a skate touched the ground";
+  m.fell = !m.fell_reason.empty();
+
+  // Distance, speed, drift, COT over the window.
+  size_t w0 = 0;
+  while (w0 + 1 < n && gt.At(w0, c_t) < info.window_start) ++w0;
+  const double heading0 = Heading(Quat(gt, 0, c_q).toRotationMatrix());
+  const Eigen::Vector2d h(std::cos(heading0), std::sin(heading0)), l(-h.y(), h.x());
+  auto xy = [&](size_t r) { return Eigen::Vector2d(gt.At(r, c_x), gt.At(r, c_y)); };
+  double path = 0, path_window = 0;
+  for (size_t r = 1; r < n; ++r) {
+    const double d = (xy(r) - xy(r - 1)).norm();
+    path += d;
+    if (r > w0) path_window += d;
+  }
+  const double t_window = gt.At(n - 1, c_t) - gt.At(w0, c_t);
+  v["distance"] = path;
+  v["straight_distance"] = h.dot(xy(n - 1) - xy(0));
+  v["mean_speed"] = t_window > 0 ? path_window / t_window : 0.0;
+  v["lateral_drift"] = std::abs(l.dot(xy(n - 1) - xy(0)));
+  const double work = gt.At(n - 1, c_work) - gt.At(w0, c_work);
+  v["positive_work"] = work;
+  v["mean_positive_power"] = t_window > 0 ? work / t_window : 0.0;
+  v["cot"] = path_window > 0 ? work / (info.total_mass * 9.81 * path_window) : 1e9;
+  v["final_heading_change"] = Heading(Quat(gt, n - 1, c_q).toRotationMatrix()) - heading0;
+
+  // Skating: wheels, claws, COM shift before pushes.
+  std::vector<int> phase_col(legs), glide_col(legs), claw_col(legs), wheel_col(legs);
+  for (int i = 0; i < legs; ++i) {
+    phase_col[i] = plan.Column("phase_" + info.legs[i]);
+    glide_col[i] = gt.Column(info.legs[i] + "_glide_fn");
+    claw_col[i] = gt.Column(info.legs[i] + "_claw_fn");
+    wheel_col[i] = gt.Column(info.legs[i] + "_wheel_qd");
+  }
+  auto phase_at = [&](size_t gt_row, int leg) {
+    const size_t k = std::min(plan.rows() - 1, gt_row / static_cast<size_t>(substeps));
+    return static_cast<int>(plan.At(k, phase_col[leg]));
+  };
+  if (info.skating) {
+    long front_steps = 0, front_contact = 0, claw_outside = 0, steps = 0;
+    double wheel_sum = 0, base_sum = 0;
+    for (size_t r = w0; r < n; ++r) {
+      ++steps;
+      bool all_glide = true;
+      for (int i = 0; i < legs; ++i) {
+        const int phase = phase_at(r, i);
+        if (phase != 0) all_glide = false;
+        if (info.leg_x[i] > 0) {
+          ++front_steps;
+          if (gt.At(r, glide_col[i]) > 1.0) ++front_contact;
+        }
+        if (phase != 1 && gt.At(r, claw_col[i]) > 5.0) ++claw_outside;
+      }
+      if (all_glide && info.wheel_radius > 0) {
+        const Eigen::Matrix3d R = Quat(gt, r, c_q).toRotationMatrix();
+        const double v_along =
+            R.col(0).dot(Eigen::Vector3d(gt.At(r, c_vx), gt.At(r, c_vx + 1), gt.At(r, c_vx + 2)));
+        for (int i = 0; i < legs; ++i) {
+          if (info.leg_x[i] > 0) {
+            wheel_sum += std::abs(gt.At(r, wheel_col[i])) * info.wheel_radius;
+            base_sum += std::abs(v_along);
+          }
+        }
+      }
+    }
+    v["front_wheel_contact"] = front_steps ? static_cast<double>(front_contact) / front_steps : 0;
+    v["claw_contact_outside_push"] = steps ? static_cast<double>(claw_outside) / (steps * legs) : 0;
+    if (info.wheel_radius > 0) {
+      v["wheel_speed_error"] = base_sum > 0 ? std::abs(wheel_sum - base_sum) / base_sum : 1.0;
+    }
+    // Pushes: which leg, did its claw bite, and where was the COM when it began.
+    int pushes = 0, bitten = 0, alternations = 0, last_leg = -1;
+    double min_shift = 1e9, last_com_lateral = 0;
+    bool have_last = false;
+    std::vector<int> previous(legs, 0);
+    for (size_t r = 0; r < n; ++r) {
+      for (int i = 0; i < legs; ++i) {
+        const int phase = phase_at(r, i);
+        if (phase == 1 && previous[i] != 1) {  // a push begins
+          ++pushes;
+          if (last_leg >= 0 && last_leg != i) ++alternations;
+          const double com_lateral = l.dot(Eigen::Vector2d(gt.At(r, c_comx), gt.At(r, c_comx + 1)));
+          if (have_last && last_leg != i) {
+            const double side = info.leg_y[i] > 0 ? 1.0 : -1.0;
+            min_shift = std::min(min_shift, side * 0.5 * (com_lateral - last_com_lateral));
+          }
+          last_com_lateral = com_lateral;
+          have_last = true;
+          last_leg = i;
+          // Did the claw carry load during this push?
+          double max_claw = 0;
+          for (size_t s = r; s < n && phase_at(s, i) == 1; ++s)
+            max_claw = std::max(max_claw, gt.At(s, claw_col[i]));
+          if (max_claw > 20.0) ++bitten;
+        }
+        previous[i] = phase;
+      }
+    }
+    v["pushes"] = pushes;
+    v["claw_bite_fraction"] = pushes ? static_cast<double>(bitten) / pushes : 0;
+    v["push_alternation"] = pushes > 1 ? static_cast<double>(alternations) / (pushes - 1) : 0;
+    v["com_shift_before_push"] = pushes > 1 ? min_shift : 0;
+  }
+
+  // Tracking (plan vs the estimate it was computed for) and estimator error (vs truth).
+  const int e_x = est.Column("x"), e_q = est.Column("qw"), e_v = est.Column("vx"),
+            e_n = est.Column("terrain_nx");
+  const int p_x = plan.Column("x_ref_C");
+  Rms lateral, height, roll_err, pitch_err, vlat_err, vvert_err;
+  for (size_t k = 1; k < est.rows() && k < plan.rows(); ++k) {
+    const double t = est.At(k, 1);
+    const size_t r = std::min(n - 1, k * static_cast<size_t>(substeps) - 1);
+    const Eigen::Matrix3d R_est = Quat(est, k, e_q).toRotationMatrix();
+    const Eigen::Vector3d n_est(est.At(k, e_n), est.At(k, e_n + 1), est.At(k, e_n + 2));
+    const Eigen::Matrix3d R_IC = ControlFrameRotation(n_est, R_est);
+    const Eigen::Vector3d p_C =
+        R_IC.transpose() * Eigen::Vector3d(est.At(k, e_x), est.At(k, e_x + 1), est.At(k, e_x + 2));
+    const Eigen::Matrix3d R_true = Quat(gt, r, c_q).toRotationMatrix();
+    if (t < info.window_start) continue;
+    lateral.Add(plan.At(k, p_x + 1) - p_C.y());
+    height.Add(plan.At(k, p_x + 2) - p_C.z());
+    double re, pe, rt, pt;
+    RollPitch(R_est, &re, &pe);
+    RollPitch(R_true, &rt, &pt);
+    roll_err.Add(re - rt);
+    pitch_err.Add(pe - pt);
+    // Velocities in the true heading frame.
+    const double yaw = Heading(R_true);
+    const Eigen::Matrix3d R_IH =
+        Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+    const Eigen::Vector3d v_true(gt.At(r, c_vx), gt.At(r, c_vx + 1), gt.At(r, c_vx + 2));
+    const Eigen::Vector3d v_est(est.At(k, e_v), est.At(k, e_v + 1), est.At(k, e_v + 2));
+    const Eigen::Vector3d dv = R_IH.transpose() * (v_est - v_true);
+    vlat_err.Add(dv.y());
+    vvert_err.Add(dv.z());
+  }
+  v["lateral_tracking_rms"] = lateral.value();
+  v["height_tracking_rms"] = height.value();
+  v["estimator_roll_pitch_rms"] = std::max(roll_err.value(), pitch_err.value());
+  v["estimator_lateral_velocity_rms"] = vlat_err.value();
+  v["estimator_vertical_velocity_rms"] = vvert_err.value();
+
+  const std::string host = info.report_dir + "/host_summary.json";
+  v["loop_compute_p50_us"] = JsonNumber(host, "compute_p50_us", -1);
+  v["loop_compute_p99_us"] = JsonNumber(host, "compute_p99_us", -1);
+  v["loop_period_p99_us"] = JsonNumber(host, "period_p99_us", -1);
+  v["loop_overruns"] = JsonNumber(host, "overruns", -1);
+  v["real_time_factor"] = JsonNumber(info.report_dir + "/sim_summary.json", "real_time_factor", -1);
+  v["fell"] = m.fell ? 1.0 : 0.0;
+  return m;
+}
+
+}  // namespace skate::tools
