@@ -192,12 +192,14 @@ int Run(const Options& o) {
           "{\"steps\": %lld, \"physics_steps\": %lld, \"sim_time\": %.6f, \"wall_time\": %.3f, "
           "\"real_time_factor\": %.3f, \"total_mass\": %.6f, \"seed\": %llu, "
           "\"max_coordinate_velocity\": %.6f, \"velocity_clamp_never_bound\": %s, "
-          "\"non_finite_commands\": %lld, \"resends\": %llu, \"host_lost\": %s}\n",
+          "\"non_finite_commands\": %lld, \"resends\": %llu, \"host_lost\": %s, "
+          "\"ground_truth_readers\": %d}\n",
           static_cast<long long>(k), static_cast<long long>(sim.step()), sim.time(), wall,
           sim.time() / std::max(wall, 1e-9), sim.total_mass(),
           static_cast<unsigned long long>(so.seed), vm.max_abs_seen,
           vm.NeverBound() ? "true" : "false", static_cast<long long>(sim.non_finite_commands()),
-          static_cast<unsigned long long>(lockstep.resends()), exit_code == 3 ? "true" : "false");
+          static_cast<unsigned long long>(lockstep.resends()), exit_code == 3 ? "true" : "false",
+          truth_writer.MatchedReaders());
       std::fclose(f);
     }
   }

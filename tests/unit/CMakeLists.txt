@@ -13,3 +13,4 @@ skate_add_test(no_allocation_test LABEL unit
                SOURCES no_allocation_test.cc ../support/allocation_counter.cc)
 add_dependencies(no_allocation_test skate_skates skate_estimators skate_planners skate_controllers)
 add_subdirectory(dds)
+skate_add_test(scenario_criteria_test LABEL unit SOURCES scenario_criteria_test.cc)

@@ -231,6 +231,9 @@ RunMetrics ComputeRunMetrics(const RunInfo& info) {
   v["loop_period_p99_us"] = JsonNumber(host, "period_p99_us", -1);
   v["loop_overruns"] = JsonNumber(host, "overruns", -1);
   v["real_time_factor"] = JsonNumber(info.report_dir + "/sim_summary.json", "real_time_factor", -1);
+  // Readers of the ground-truth topic at the end of the run: the host must not be one.
+  v["ground_truth_readers"] =
+      JsonNumber(info.report_dir + "/sim_summary.json", "ground_truth_readers", -1);
   v["fell"] = m.fell ? 1.0 : 0.0;
   return m;
 }

@@ -1,0 +1,89 @@
+// Every shipped scenario loads, and none is looser than the checked-in criteria table
+// (configs/pass_criteria.csv): each criterion of the table that applies to the scenario's kind
+// (skating on wheels/blades, or all) must be present with a value at least as strict.
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "skate/config/robot_config.h"
+#include "skate/config/scenario_config.h"
+
+namespace skate {
+namespace {
+
+namespace fs = std::filesystem;
+const std::string kConfigs = std::string(SKATE_SOURCE_DIR) + "/configs";
+
+struct TableRow {
+  std::string criterion, applies_to;
+  double value;
+};
+
+std::vector<TableRow> LoadTable() {
+  std::ifstream in(kConfigs + "/pass_criteria.csv");
+  std::vector<TableRow> rows;
+  std::string line;
+  std::getline(in, line);  // header
+  while (std::getline(in, line)) {
+    std::stringstream ss(line);
+    TableRow r;
+    std::string value;
+    std::getline(ss, r.criterion, ',');
+    std::getline(ss, r.applies_to, ',');
+    std::getline(ss, value, ',');
+    r.value = std::stod(value);
+    rows.push_back(r);
+  }
+  return rows;
+}
+
+TEST(ScenarioCriteria, TableIsWellFormed) {
+  const auto table = LoadTable();
+  ASSERT_GE(table.size(), 10u);
+  for (const TableRow& r : table) {
+    EXPECT_TRUE(r.criterion.rfind("min_", 0) == 0 || r.criterion.rfind("max_", 0) == 0)
+        << r.criterion;
+    EXPECT_TRUE(r.applies_to == "all" || r.applies_to == "skating" || r.applies_to == "walking")
+        << r.criterion;
+  }
+}
+
+TEST(ScenarioCriteria, NoScenarioIsLooserThanTheTable) {
+  const auto table = LoadTable();
+  int scenarios = 0;
+  for (const auto& entry : fs::directory_iterator(kConfigs + "/scenarios")) {
+    if (entry.path().extension() != ".xml") continue;
+    ++scenarios;
+    const ScenarioConfig s = LoadScenario(entry.path().string());
+    const RobotConfig robot = LoadRobotConfig(s.robot_config);
+    const std::string kind = robot.skate.class_name == "skate::PointFoot" ? "walking" : "skating";
+    for (const TableRow& row : table) {
+      if (row.applies_to != "all" && row.applies_to != kind) continue;
+      const Criterion* found = nullptr;
+      for (const Criterion& c : s.criteria) {
+        if (c.name == row.criterion) found = &c;
+      }
+      ASSERT_NE(found, nullptr) << s.file << " lacks " << row.criterion;
+      if (row.criterion.rfind("min_", 0) == 0) {
+        EXPECT_GE(found->value, row.value) << s.file << ":" << found->line << " " << row.criterion;
+      } else {
+        EXPECT_LE(found->value, row.value) << s.file << ":" << found->line << " " << row.criterion;
+      }
+    }
+  }
+  EXPECT_GE(scenarios, 3);
+}
+
+TEST(ScenarioCriteria, CommandsApplyByStepNumber) {
+  const ScenarioConfig s = LoadScenario(kConfigs + "/scenarios/wheels_straight.xml");
+  EXPECT_EQ(s.CommandAt(0, 400).mode, SkateMode::kStand);
+  EXPECT_EQ(s.CommandAt(399, 400).mode, SkateMode::kStand);
+  EXPECT_EQ(s.CommandAt(400, 400).mode, SkateMode::kSkateForward);
+  EXPECT_DOUBLE_EQ(s.CommandAt(4000, 400).v_forward, 0.35);
+}
+
+}  // namespace
+}  // namespace skate
