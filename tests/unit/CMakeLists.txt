@@ -11,6 +11,7 @@ skate_add_test(qp_test LABEL unit SOURCES qp_test.cc LIBS alglib)
 target_include_directories(qp_test SYSTEM PRIVATE /usr/include/libalglib)
 skate_add_test(no_allocation_test LABEL unit
                SOURCES no_allocation_test.cc ../support/allocation_counter.cc)
-add_dependencies(no_allocation_test skate_skates skate_estimators skate_planners skate_controllers)
+add_dependencies(no_allocation_test skate_skates skate_estimators skate_planners skate_controllers
+                 skate_ekf skate_skating_planner skate_vmc)
 add_subdirectory(dds)
 skate_add_test(scenario_criteria_test LABEL unit SOURCES scenario_criteria_test.cc)

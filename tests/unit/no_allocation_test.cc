@@ -74,15 +74,18 @@ TEST(NoAllocation, KinematicsJacobiansGravityAndIk) {
   EXPECT_EQ(counter.count(), 0);
 }
 
-TEST(NoAllocation, BuiltInPluginsUpdate) {
-  const RobotConfig config =
-      LoadRobotConfig(std::string(SKATE_SOURCE_DIR) + "/configs/robots/anymal_b_wheels.xml");
+// One whole control tick (estimator + planner + controller, QP included) for a robot config,
+// over enough ticks that the skating gait goes through push and swing. The sensors are a robot
+// at rest whose measured torques are the last command (so the EKF sees loaded contacts).
+void CheckWholeTickAllocatesNothing(const std::string& config_file, JointMode stance_mode) {
+  const RobotConfig config = LoadRobotConfig(std::string(SKATE_SOURCE_DIR) + config_file);
   PluginLoader loader({SKATE_PLUGIN_BUILD_DIR});
   ConfiguredRobot robot = ConfigureRobot(config, loader, RobotParts::kAll);
   const int n = robot.model->num_joints(), legs = robot.model->num_legs();
   SensorFrame sensors;
   sensors.SizeFor(n);
   sensors.q = robot.model->NominalJointPositions();
+  sensors.imu.a_IB_B = Eigen::Vector3d(0, 0, 9.81);
   sensors.has_ground_truth = true;
   sensors.p_IB_I = Eigen::Vector3d(0, 0, 0.52);
   RobotState state;
@@ -94,21 +97,61 @@ TEST(NoAllocation, BuiltInPluginsUpdate) {
   robot.estimator->Activate();
   robot.planner->Activate();
   robot.controller->Activate();
-  ContactConstraintRows rows;
+  OperatorCommand op;
+  bool saw_swing = false, saw_push = false;
+  int torque_joints = 0;
   test::AllocationCounter counter;
-  for (int k = 0; k < 20; ++k) {
+  for (int k = 0; k < 1600; ++k) {
     sensors.step = k;
-    sensors.time = k * 0.0025;
-    ASSERT_TRUE(robot.estimator->Update(sensors, plan, &state).ok());
-    ASSERT_TRUE(robot.planner->Update(state, OperatorCommand{}, &plan).ok());
-    ASSERT_TRUE(robot.controller->Update(state, plan, &command).ok());
-    for (LegPhase phase : {LegPhase::kStance, LegPhase::kPush, LegPhase::kSwing}) {
-      robot.skate->ComputeConstraintRows(phase, Eigen::Matrix3d::Identity(), &rows);
+    sensors.time = k / config.control_hz;
+    if (k == 100) {
+      op.mode = SkateMode::kSkateForward;
+      op.v_forward = 0.35;
+    }
+    ASSERT_TRUE(robot.estimator->Update(sensors, plan, &state).ok()) << config_file << " " << k;
+    ASSERT_TRUE(robot.planner->Update(state, op, &plan).ok()) << config_file << " " << k;
+    ASSERT_TRUE(robot.controller->Update(state, plan, &command).ok()) << config_file << " " << k;
+    sensors.tau = command.tau_ff;
+    for (const LegReference& leg : plan.legs) {
+      saw_swing = saw_swing || leg.phase == LegPhase::kSwing;
+      saw_push = saw_push || leg.phase == LegPhase::kPush;
     }
   }
+  EXPECT_EQ(counter.count(), 0) << config_file;
+  for (JointMode m : command.mode) torque_joints += m == stance_mode ? 1 : 0;
+  EXPECT_GT(torque_joints, 0);
+  EXPECT_TRUE(command.tau_ff.allFinite());
+  if (stance_mode == JointMode::kTorque) {
+    EXPECT_TRUE(saw_swing && saw_push) << "the gait never pushed or swung";
+  }
+}
+
+TEST(NoAllocation, WholeControlTickSkatingStack) {
+  CheckWholeTickAllocatesNothing("/configs/robots/anymal_b_wheels.xml", JointMode::kTorque);
+}
+
+TEST(NoAllocation, WholeControlTickIceStack) {
+  CheckWholeTickAllocatesNothing("/configs/robots/anymal_b_ice.xml", JointMode::kTorque);
+}
+
+TEST(NoAllocation, WholeControlTickStandStack) {
+  CheckWholeTickAllocatesNothing("/configs/robots/anymal_b_point_feet.xml",
+                                 JointMode::kPositionVelocity);
+}
+
+TEST(NoAllocation, SkateConstraintRows) {
+  const RobotConfig config =
+      LoadRobotConfig(std::string(SKATE_SOURCE_DIR) + "/configs/robots/anymal_b_wheels.xml");
+  PluginLoader loader({SKATE_PLUGIN_BUILD_DIR});
+  ConfiguredRobot robot = ConfigureRobot(config, loader, RobotParts::kSkateOnly);
+  ContactConstraintRows rows;
+  test::AllocationCounter counter;
+  for (LegPhase phase : {LegPhase::kStance, LegPhase::kPush, LegPhase::kSwing}) {
+    robot.skate->ComputeConstraintRows(phase, Eigen::Matrix3d::Identity(), &rows);
+    (void)robot.skate->ComputeContact(Eigen::Isometry3d::Identity(), Eigen::Matrix3d::Identity(),
+                                      TerrainPlane{}, phase);
+  }
   EXPECT_EQ(counter.count(), 0);
-  EXPECT_EQ(command.mode[0], JointMode::kPositionVelocity);
-  EXPECT_TRUE(command.q_d.allFinite());
 }
 
 }  // namespace
