@@ -18,7 +18,6 @@ void LegOdometryEkf::Configure(int num_legs, const EkfNoise& noise, const Eigen:
   noise_ = noise;
   g_I_ = g_I;
   P_.setZero(n_, n_);
-  F_.setZero(n_, n_);
   Q_.setZero(n_, n_);
   Reset(Eigen::Vector3d::Zero(), Eigen::Quaterniond::Identity(), nullptr);
 }
@@ -45,14 +44,13 @@ void LegOdometryEkf::Predict(const Eigen::Vector3d& f_meas_B, const Eigen::Vecto
   const Eigen::Vector3d f_B = f_meas_B - b_a_;
   const Eigen::Vector3d w_B = w_meas_B - b_g_;
   const Eigen::Vector3d a_I = R_ * f_B + g_I_;
-  // F before the state moves (linearised at the prior).
-  F_.setIdentity();
-  F_.block<3, 3>(kP, kV).diagonal().setConstant(dt);
-  F_.block<3, 3>(kV, kTheta) = -R_ * Skew(f_B) * dt;
-  F_.block<3, 3>(kV, kBa) = -R_ * dt;
-  F_.block<3, 3>(kTheta, kTheta) = QuaternionExp(-w_B * dt).toRotationMatrix();
-  F_.block<3, 3>(kTheta, kBg).diagonal().setConstant(-dt);
-
+  // F = I except the rows of δp, δv, δθ (linearised at the prior):
+  //   δp' = δp + dt δv
+  //   δv' = δv - R [f]× dt δθ - R dt δb_a
+  //   δθ' = Exp(-ω dt) δθ - dt δb_g
+  const Eigen::Matrix3d A_vtheta = -R_ * Skew(f_B) * dt;
+  const Eigen::Matrix3d A_vba = -R_ * dt;
+  const Eigen::Matrix3d A_thetatheta = QuaternionExp(-w_B * dt).toRotationMatrix();
   p_ += v_ * dt + 0.5 * a_I * dt * dt;
   v_ += a_I * dt;
   R_ = R_ * QuaternionExp(w_B * dt).toRotationMatrix();
@@ -77,7 +75,28 @@ void LegOdometryEkf::Predict(const Eigen::Vector3d& f_meas_B, const Eigen::Vecto
     }
     Q_.block<3, 3>(Foot(i), Foot(i)) = q_foot;
   }
-  P_ = F_ * P_ * F_.transpose() + Q_;
+  // P' = F P Fᵀ + Q, exploiting F's structure (only nine rows differ from I): about a tenth
+  // of the dense product's work.
+  auto apply_rows = [&](const auto& M, auto& out) {  // out = F_top M (rows of δp, δv, δθ)
+    out.template middleRows<3>(kP) =
+        M.template middleRows<3>(kP) + dt * M.template middleRows<3>(kV);
+    out.template middleRows<3>(kV) = M.template middleRows<3>(kV) +
+                                     A_vtheta * M.template middleRows<3>(kTheta) +
+                                     A_vba * M.template middleRows<3>(kBa);
+    out.template middleRows<3>(kTheta) =
+        A_thetatheta * M.template middleRows<3>(kTheta) - dt * M.template middleRows<3>(kBg);
+  };
+  top_.resize(9, n_);
+  apply_rows(P_, top_);  // F_top P (9 × n)
+  // (F P Fᵀ)[top, top] = F_top (F_top P)ᵀ restricted to the top columns.
+  Eigen::Matrix<double, kMaxState, 9> top_t = Eigen::Matrix<double, kMaxState, 9>::Zero();
+  top_t.topRows(n_) = top_.transpose();
+  Eigen::Matrix<double, kMaxState, 9> corner = top_t;
+  apply_rows(top_t, corner);
+  P_.topRightCorner(9, n_ - 9) = top_.rightCols(n_ - 9);
+  P_.bottomLeftCorner(n_ - 9, 9) = top_.rightCols(n_ - 9).transpose();
+  P_.topLeftCorner<9, 9>() = corner.topRows<9>();
+  P_ += Q_;
 }
 
 void LegOdometryEkf::UpdateContact(int leg, const Eigen::Vector3d& p_BWi_B) {
@@ -90,8 +109,14 @@ void LegOdometryEkf::UpdateContact(int leg, const Eigen::Vector3d& p_BWi_B) {
   H.block<3, 3>(0, kP) = -R_.transpose();
   H.block<3, 3>(0, kTheta) = Skew(predicted_B);
   H.block<3, 3>(0, Foot(leg)) = R_.transpose();
-  const Eigen::Matrix<double, Eigen::Dynamic, 3, 0, kMaxState, 3> PHt = P_ * H.transpose();
-  Eigen::Matrix3d S = H * PHt;
+  // P Hᵀ from H's three non-zero blocks.
+  const Eigen::Matrix<double, Eigen::Dynamic, 3, 0, kMaxState, 3> PHt =
+      P_.middleCols<3>(kP) * H.block<3, 3>(0, kP).transpose() +
+      P_.middleCols<3>(kTheta) * H.block<3, 3>(0, kTheta).transpose() +
+      P_.middleCols<3>(Foot(leg)) * H.block<3, 3>(0, Foot(leg)).transpose();
+  Eigen::Matrix3d S = H.block<3, 3>(0, kP) * PHt.middleRows<3>(kP) +
+                      H.block<3, 3>(0, kTheta) * PHt.middleRows<3>(kTheta) +
+                      H.block<3, 3>(0, Foot(leg)) * PHt.middleRows(Foot(leg), 3);
   S.diagonal().array() += noise_.kinematics * noise_.kinematics;
   const Eigen::Matrix<double, Eigen::Dynamic, 3, 0, kMaxState, 3> K = PHt * S.inverse();
   const Eigen::Matrix<double, Eigen::Dynamic, 1, 0, kMaxState, 1> dx = K * residual;
@@ -101,7 +126,7 @@ void LegOdometryEkf::UpdateContact(int leg, const Eigen::Vector3d& p_BWi_B) {
   b_a_ += dx.segment<3>(kBa);
   b_g_ += dx.segment<3>(kBg);
   for (int i = 0; i < num_legs_; ++i) feet_[i] += dx.segment<3>(Foot(i));
-  P_ -= K * H * P_;
+  P_.noalias() -= K * PHt.transpose();  // K H P, with H P = (P Hᵀ)ᵀ
   P_ = 0.5 * (P_ + P_.transpose());
 }
 

@@ -47,6 +47,7 @@ class LegOdometryEkf {
   const Eigen::Matrix3d& R_IB() const { return R_; }
   const Eigen::Vector3d& p_IWi_I(int leg) const { return feet_[leg]; }
   const Eigen::Vector3d& gyro_bias() const { return b_g_; }
+  const Eigen::Vector3d& accelerometer_bias() const { return b_a_; }
   const StateCov& covariance() const { return P_; }
   bool healthy() const;
 
@@ -59,7 +60,8 @@ class LegOdometryEkf {
   Eigen::Vector3d p_, v_, b_a_, b_g_;
   Eigen::Matrix3d R_;
   Eigen::Vector3d feet_[kMaxLegs];
-  StateCov P_, F_, Q_;
+  StateCov P_, Q_;
+  Eigen::Matrix<double, 9, Eigen::Dynamic, 0, 9, kMaxState> top_;
 };
 
 }  // namespace skate::plugins::ekf
