@@ -11,9 +11,9 @@
 namespace skate::plugins::vmc {
 
 struct VirtualModelGains {
-  Eigen::Vector3d kp_force{300.0, 800.0, 1500.0};  // N/m
-  Eigen::Vector3d ki_force{0.0, 50.0, 100.0};      // N/(m·s)
-  Eigen::Vector3d kd_force{150.0, 150.0, 150.0};   // N·s/m
+  Eigen::Vector3d kp_force{300.0, 800.0, 4000.0};  // N/m
+  Eigen::Vector3d ki_force{0.0, 50.0, 400.0};      // N/(m·s)
+  Eigen::Vector3d kd_force{150.0, 150.0, 300.0};   // N·s/m
   Eigen::Vector3d kp_torque{400.0, 500.0, 200.0};  // N·m/rad
   Eigen::Vector3d ki_torque{0.0, 0.0, 0.0};        // N·m/(rad·s)
   Eigen::Vector3d kd_torque{40.0, 50.0, 30.0};     // N·m·s/rad

@@ -70,6 +70,9 @@ class VmcController final : public MotionController {
     distribution_.Configure(S, p.GetDouble("force_regularization", 1e-4, 1e-9, 1.0));
     kp_glide_ = p.GetDouble("kp_glide", 400.0, 0.0, 1e5, "N/m");
     kd_glide_ = p.GetDouble("kd_glide", 40.0, 0.0, 1e4, "N·s/m");
+    // The same spring-damper drives a pushing claw back along the glide: its force is the push.
+    kp_push_ = p.GetDouble("kp_push", kp_push_, 0.0, 1e5, "N/m");
+    kd_push_ = p.GetDouble("kd_push", kd_push_, 0.0, 1e4, "N·s/m");
     kp_swing_ = p.GetDouble("kp_swing", 150.0, 0.0, 1e4, "N·m/rad");
     kd_swing_ = p.GetDouble("kd_swing", 4.0, 0.0, 1e3, "N·m·s/rad");
     gravity_I_ = Eigen::Vector3d(0.0, 0.0, -p.GetDouble("gravity", 9.81, 0.0, 30.0, "m/s²"));
@@ -104,25 +107,45 @@ class VmcController final : public MotionController {
     virtual_model_.ComputeWrench(torso, ref, R_CI * f_gravity_I, R_CI * tau_gravity_B_I, &f_d_C,
                                  &t_d_C);
 
-    // Eq. (2): distribute it over the contacts.
+    // Eq. (3) first: along each contact's glide direction s, a spring-damper on the contact
+    // point relative to B. A rolling skate cannot pass it to the ground (it moves the leg), but a
+    // pushing claw can: the QP of eq. (2) distributes the desired wrench less the pushes' moments,
+    // so their yaw and pitch moments are balanced by the other legs instead of disturbing the
+    // torso. (A push's force along the glide is the propulsion; the virtual model asks for none.)
     distribution_.Clear();
     int num_contacts = 0;
+    Eigen::Vector3d t_push_C = Eigen::Vector3d::Zero();
     for (int i = 0; i < model.num_legs(); ++i) {
       const LegPhase phase = plan.legs[i].phase;
+      const LegReference& leg_ref = plan.legs[i];
       contact_of_leg_[i] = -1;
+      lambda_m_[i] = 0.0;
       if (phase == LegPhase::kSwing) continue;
-      const Eigen::Isometry3d X_IF = model.FramePose(data_, model.legs()[i].foot_frame);
+      const RobotLeg& leg = model.legs()[i];
+      const Eigen::Isometry3d X_IF = model.FramePose(data_, leg.foot_frame);
       const ContactFrame cf = skate_->ComputeContact(X_IF, R_IB, state.terrain, phase);
       p_IWi_I_[i] = cf.p_IWi_I;
       R_CT_[i] = R_CI * cf.R_IT;
       skate_->ComputeConstraintRows(phase, R_CT_[i], &rows_[i]);
-      if (!distribution_.AddContact(R_CI * (cf.p_IWi_I - state.p_IB_I), rows_[i])) {
+      const Eigen::Vector3d p_BWi_C = R_CI * (cf.p_IWi_I - state.p_IB_I);
+      if (!distribution_.AddContact(p_BWi_C, rows_[i])) {
         return UpdateStatus::Fault("too many contacts for the contact-force QP");
       }
       contact_of_leg_[i] = num_contacts++;
+      if (!splits_glide_) continue;
+      model.PointJacobian(data_, model.frames()[leg.foot_frame].body, p_IWi_I_[i], J_);
+      const Eigen::Vector3d s_C = R_CT_[i].col(0);
+      Eigen::Vector3d v_BWi_I = state.w_IB_I.cross(p_IWi_I_[i] - state.p_IB_I);
+      for (int j : leg.joints) v_BWi_I += J_.col(6 + j) * state.qd[j];
+      const Eigen::Vector3d v_BWi_C = R_CI * v_BWi_I;
+      const bool push = phase == LegPhase::kPush;
+      lambda_m_[i] = -(push ? kp_push_ : kp_glide_) * s_C.dot(leg_ref.p_BWi_C - p_BWi_C) -
+                     (push ? kd_push_ : kd_glide_) * s_C.dot(leg_ref.v_BWi_C - v_BWi_C);
+      if (push) t_push_C += p_BWi_C.cross(lambda_m_[i] * s_C);
     }
     if (num_contacts == 0) return UpdateStatus::Fault("no leg in contact: nothing to stand on");
-    const QpStatus status = distribution_.Solve(f_d_C, t_d_C);
+    // Eq. (2).
+    const QpStatus status = distribution_.Solve(f_d_C, t_d_C - t_push_C);
     if (status != QpStatus::kOptimal) return UpdateStatus::Fault(QpFault(status));
 
     // Eq. (4): τ = -Σ_i J_Wiᵀ (S_f λ_f + (I - S_f) λ_m) - Σ_k J_kᵀ f_g,k (joint rows).
@@ -140,14 +163,8 @@ class VmcController final : public MotionController {
       Eigen::Vector3d lambda_C = distribution_.force(contact_of_leg_[i]);
       model.PointJacobian(data_, body, p_IWi_I_[i], J_);
       if (splits_glide_) {
-        // Eq. (3): along the glide s, a spring-damper on the contact point relative to B.
         const Eigen::Vector3d s_C = R_CT_[i].col(0);
-        const Eigen::Vector3d p_BWi_C = R_CI * (p_IWi_I_[i] - state.p_IB_I);
-        Eigen::Vector3d v_BWi_I = state.w_IB_I.cross(p_IWi_I_[i] - state.p_IB_I);
-        for (int j : leg.joints) v_BWi_I += J_.col(6 + j) * state.qd[j];
-        const Eigen::Vector3d v_BWi_C = R_CI * v_BWi_I;
-        double lambda_m = -kp_glide_ * s_C.dot(leg_ref.p_BWi_C - p_BWi_C) -
-                          kd_glide_ * s_C.dot(leg_ref.v_BWi_C - v_BWi_C);
+        const double lambda_m = lambda_m_[i];
         const Eigen::Vector3d lambda_f_C = lambda_C - s_C.dot(lambda_C) * s_C;
         lambda_C = lambda_f_C + lambda_m * s_C;
         // A pushing claw transmits its glide force through friction: stay inside its rows.
@@ -223,8 +240,10 @@ class VmcController final : public MotionController {
   Eigen::Matrix3d R_CT_[kMaxLegs];
   ContactConstraintRows rows_[kMaxLegs];
   int contact_of_leg_[kMaxLegs] = {};
+  double lambda_m_[kMaxLegs] = {};  // eq. (3) force along each contact's glide direction
   Eigen::Matrix<double, kMaxLegJoints, 1> q_leg_{Eigen::Matrix<double, kMaxLegJoints, 1>::Zero()};
   double kp_glide_{400.0}, kd_glide_{40.0};
+  double kp_push_{1500.0}, kd_push_{80.0};
   double kp_swing_{150.0}, kd_swing_{4.0};
   bool splits_glide_{true};
 };

@@ -37,11 +37,17 @@ class SkatingPlanner final : public MotionPlanner {
     timing_.swing = p.GetDouble("swing_duration", timing_.swing, 0.05, 5.0, "s");
     timing_.glide = p.GetDouble("glide_duration", timing_.glide, 0.0, 10.0, "s");
     timing_.startup = p.GetDouble("startup_duration", timing_.startup, 0.05, 10.0, "s");
-    lean_ = p.GetDouble("lean", 0.05, 0.0, 0.3, "m");
-    swing_height_ = p.GetDouble("swing_height", 0.06, 0.0, 0.3, "m");
-    push_length_nominal_ = p.GetDouble("push_length", 0.14, 0.0, 0.5, "m");
-    push_length_max_ = p.GetDouble("push_length_max", 0.22, 0.0, 0.6, "m");
-    speed_gain_ = p.GetDouble("speed_gain", 0.3, 0.0, 10.0, "s");
+    lean_ = p.GetDouble("lean", lean_, 0.0, 0.3, "m");
+    lean_crossing_ = p.GetDouble("lean_crossing", lean_crossing_, 0.0, 5.0, "s");
+    if (lean_crossing_ > 0.5 * timing_.half_cycle() || lean_crossing_ > timing_.push) {
+      throw ConfigError(
+          p.file(), p.line(), p.owner(),
+          "lean_crossing must lie within the push and the first half of a half-cycle");
+    }
+    swing_height_ = p.GetDouble("swing_height", swing_height_, 0.0, 0.3, "m");
+    push_extra_nominal_ = p.GetDouble("push_extra", push_extra_nominal_, 0.0, 0.5, "m");
+    push_length_max_ = p.GetDouble("push_length_max", push_length_max_, 0.0, 0.6, "m");
+    speed_gain_ = p.GetDouble("speed_gain", speed_gain_, 0.0, 10.0, "s");
     max_speed_ = p.GetDouble("max_speed", 1.0, 0.0, 5.0, "m/s");
     max_yaw_rate_ = p.GetDouble("max_yaw_rate", 0.3, 0.0, 3.0, "rad/s");
     // Legs by role: front = the two with the larger x in the nominal stance.
@@ -56,7 +62,10 @@ class SkatingPlanner final : public MotionPlanner {
               .p_IWi_I;
       lowest = std::min(lowest, nominal_p_BWi_[i].z());
     }
-    height_ = p.GetDouble("height", -lowest, 0.05, 3.0, "m");
+    // A little below the nominal stance: the hind feet then pitch nose-down soon enough when
+    // they move back for the claw to bite early in the push, yet not while gliding.
+    const double crouch = p.GetDouble("crouch", 0.02, -0.2, 0.2, "m");
+    height_ = p.GetDouble("height", -lowest - crouch, 0.05, 3.0, "m");
     int order[4] = {0, 1, 2, 3};
     std::sort(order, order + 4,
               [&](int a, int b) { return nominal_p_BWi_[a].x() > nominal_p_BWi_[b].x(); });
@@ -66,6 +75,11 @@ class SkatingPlanner final : public MotionPlanner {
     };
     std::tie(front_[0], front_[1]) = left_first(order[0], order[1]);
     std::tie(hind_[0], hind_[1]) = left_first(order[2], order[3]);
+    // The torso sits this far ahead of the skates' nominal contacts: the COM then lies inside
+    // the support triangle of either three-leg stance with margin, so the lateral lean can stay
+    // small.
+    com_forward_ = p.GetDouble("com_forward", com_forward_, -0.2, 0.2, "m");
+    for (Eigen::Vector3d& p_BWi : nominal_p_BWi_) p_BWi.x() -= com_forward_;
   }
 
   void Activate() override { initialized_ = false; }
@@ -94,9 +108,16 @@ class SkatingPlanner final : public MotionPlanner {
     const double v_along = h_I.dot(state.v_IB_I) * (backward ? -1.0 : 1.0);
 
     // Gait schedule.
-    if (skating && gait_start_ < 0.0) gait_start_ = t;
-    if (!skating && gait_start_ >= 0.0 && current_.segment != GaitSegment::kSwing)
+    if (!skating && gait_start_ >= 0.0 && current_.segment != GaitSegment::kSwing) {
       gait_start_ = -1.0;
+      // Back to the middle.
+      lateral_ = QuinticSegment(y_now_, {0.0, 0.0, 0.0}, 1.0);
+      lateral_start_ = t;
+    }
+    if (skating && gait_start_ < 0.0) {
+      gait_start_ = t;
+      gait_y0_ = y_now_.x;
+    }
     GaitPoint g;
     if (gait_start_ >= 0.0) {
       g = LocateInGait(timing_, t - gait_start_);
@@ -111,8 +132,10 @@ class SkatingPlanner final : public MotionPlanner {
     current_ = g;
     const double ts = t - segment_start_;
 
-    // Torso: lateral lean on a quintic, constant height along the terrain normal.
-    const SplinePoint y = lateral_.Evaluate(ts - lateral_delay_);
+    // Torso: lateral lean on quintics, constant height along the terrain normal.
+    const SplinePoint y =
+        gait_start_ >= 0.0 ? GaitLateral(t - gait_start_) : lateral_.Evaluate(t - lateral_start_);
+    y_now_ = y;
     Eigen::Vector3d p_ref_I = origin_I_ + y.x * l_I;
     p_ref_I += (height_ - state.terrain.Height(p_ref_I)) * n_I;
     plan->step = state.step;
@@ -168,6 +191,8 @@ class SkatingPlanner final : public MotionPlanner {
     origin_I_ = state.p_IB_I;
     heading_ = std::atan2(R_IB(1, 0), R_IB(0, 0));
     lateral_ = QuinticSegment({0.0, 0.0, 0.0}, {0.0, 0.0, 0.0}, 1.0);
+    lateral_start_ = state.time;
+    y_now_ = SplinePoint{};
     current_ = GaitPoint{};
     current_.half_cycle_index = -3;
     gait_start_ = -1.0;
@@ -176,63 +201,67 @@ class SkatingPlanner final : public MotionPlanner {
     initialized_ = true;
   }
 
-  // Plans the splines of a segment that starts now.
+  // The lateral lean, t seconds after the gait started: one quintic per half-cycle from the
+  // side of its pushing leg to the side of the next, crossing the middle lean_crossing after the
+  // push starts. So the torso is toward the pushing leg when its push starts, over the support
+  // triangle of the other three when it lifts off, and never stops between (the smallest lateral
+  // acceleration for the lean). Start-up: from where the torso was to the first pusher's side.
+  SplinePoint GaitLateral(double t) const {
+    const double T = timing_.half_cycle();
+    const double lead = 0.5 * T - lean_crossing_;  // a transition starts this long before its push
+    const double first = std::max(timing_.startup - lead, dt_);
+    if (t < first)
+      return QuinticSegment({gait_y0_, 0.0, 0.0}, {lean_, 0.0, 0.0}, first).Evaluate(t);
+    const int k = static_cast<int>((t - first) / T);
+    const double from = k % 2 == 0 ? lean_ : -lean_;  // side 0 (left, +y) pushes first
+    return QuinticSegment({from, 0.0, 0.0}, {-from, 0.0, 0.0}, T).Evaluate(t - first - k * T);
+  }
+
+  // Plans the leg splines of a segment that starts now.
   void BeginSegment(const GaitPoint& g, double v_cmd, double v_along, bool backward, double t) {
-    const SplinePoint y_now = lateral_.Evaluate(t - segment_start_ - lateral_delay_);
     segment_start_ = t;
     const int* pushers = backward ? front_ : hind_;
-    const int side = g.pushing_side;
-    // Lean toward the pushing side: left legs have +y.
-    const double toward = side == 0 ? lean_ : -lean_;
-    double y_target = 0.0;
     active_leg_ = -1;
+    // The contact moves against the travel; in the torso frame a planted claw moves back at the
+    // torso's speed, so the push starts and ends at that speed (no braking when the claw bites)
+    // and adds `extra` on top, set by the speed error.
+    const double direction = backward ? 1.0 : -1.0;
+    const double v_rel = std::clamp(v_along, 0.0, max_speed_);
     switch (g.segment) {
-      case GaitSegment::kStartup:
-        y_target = lean_;  // toward the first pusher (left)
-        break;
       case GaitSegment::kPush: {
-        active_leg_ = pushers[side];
-        // Hold the lean through the push, then move into the triangle of the other three.
-        y_target = -toward;
-        const double direction = backward ? 1.0 : -1.0;  // contact moves against the travel
-        const double length = std::clamp(push_length_nominal_ + speed_gain_ * (v_cmd - v_along),
-                                         0.0, push_length_max_) *
-                              (v_cmd > 0.0 ? 1.0 : 0.0);
+        active_leg_ = pushers[g.pushing_side];
+        const double extra =
+            v_cmd > 0.0 ? std::max(push_extra_nominal_ + speed_gain_ * (v_cmd - v_along), 0.0)
+                        : 0.0;
+        const double length =
+            std::min(v_rel * g.segment_duration + extra, push_length_max_) * (v_cmd > 0.0);
+        const double v_push = v_cmd > 0.0 ? std::min(v_rel, length / g.segment_duration) : 0.0;
         const double x0 = nominal_p_BWi_[active_leg_].x();
         push_ =
-            QuinticSegment({x0, 0.0, 0.0}, {x0 + direction * length, 0.0, 0.0}, g.segment_duration);
-        push_end_x_ = x0 + direction * length;
+            QuinticSegment({x0, direction * v_push, 0.0},
+                           {x0 + direction * length, direction * v_push, 0.0}, g.segment_duration);
+        push_end_ = push_.Evaluate(g.segment_duration);
         break;
       }
       case GaitSegment::kSwing: {
-        active_leg_ = pushers[side];
-        y_target = -toward;
-        const double x0 = push_end_x_;
-        swing_x_ = QuinticSegment({x0, 0.0, 0.0}, {nominal_p_BWi_[active_leg_].x(), 0.0, 0.0},
+        active_leg_ = pushers[g.pushing_side];
+        swing_x_ = QuinticSegment(push_end_, {nominal_p_BWi_[active_leg_].x(), 0.0, 0.0},
                                   g.segment_duration);
         const double half = 0.5 * g.segment_duration;
         swing_up_ = QuinticSegment({0.0, 0.0, 0.0}, {swing_height_, 0.0, 0.0}, half);
         swing_down_ = QuinticSegment({swing_height_, 0.0, 0.0}, {0.0, 0.0, 0.0}, half);
         break;
       }
+      case GaitSegment::kStartup:
       case GaitSegment::kGlide:
-        // Standing (no gait): back to the middle; in the gait: keep leaning toward the next
-        // pusher, where the torso already is.
-        y_target = g.half_cycle_index == -2 ? 0.0 : -toward;
         break;
     }
-    // During a push the torso holds its lean for the first half (the pushing leg carries more
-    // normal force), then shifts into the support triangle: the spline starts late (a
-    // segment evaluated before its start holds its start point, at rest).
-    lateral_delay_ = g.segment == GaitSegment::kPush ? 0.5 * g.segment_duration : 0.0;
-    lateral_ = QuinticSegment({y_now.x, 0.0, 0.0}, {y_target, 0.0, 0.0},
-                              std::max(g.segment_duration - lateral_delay_, dt_));
   }
 
   GaitTiming timing_;
   double dt_{0.0025};
-  double lean_{0.05}, swing_height_{0.06};
-  double push_length_nominal_{0.14}, push_length_max_{0.22}, speed_gain_{0.3};
+  double lean_{0.03}, lean_crossing_{0.3}, swing_height_{0.06}, com_forward_{0.0};
+  double push_extra_nominal_{0.02}, push_length_max_{0.22}, speed_gain_{0.3};
   double max_speed_{1.0}, max_yaw_rate_{0.3};
   double height_{0.5};
   Eigen::Vector3d nominal_p_BWi_[4];
@@ -243,11 +272,13 @@ class SkatingPlanner final : public MotionPlanner {
   double heading_{0.0};
   double gait_start_{-1.0};
   double segment_start_{0.0};
-  double lateral_delay_{0.0};
+  double lateral_start_{0.0};
+  double gait_y0_{0.0};
+  SplinePoint y_now_;
   GaitPoint current_;
   int active_leg_{-1};
   QuinticSegment lateral_, push_, swing_x_, swing_up_, swing_down_;
-  double push_end_x_{0.0};
+  SplinePoint push_end_;
 };
 
 }  // namespace skate::plugins::skating
