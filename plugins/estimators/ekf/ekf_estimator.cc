@@ -34,6 +34,8 @@ class EkfEstimator final : public StateEstimator {
     noise.foot_glide = p.GetDouble("foot_glide_noise", noise.foot_glide, 1e-6, 100.0);
     noise.kinematics = p.GetDouble("kinematics_noise", noise.kinematics, 1e-6, 1.0);
     gravity_ = p.GetDouble("gravity", 9.81, 0.0, 30.0, "m/s²");
+    // 0 turns the IMU attitude measurement off.
+    attitude_noise_ = p.GetDouble("imu_attitude_noise", attitude_noise_, 0.0, 1.0, "rad");
     ekf_.Configure(model_->num_legs(), noise, Eigen::Vector3d(0, 0, -gravity_));
     contact_on_ = p.GetDouble("contact_force_on", 40.0, 0.0, 1e4, "N");
     contact_off_ = p.GetDouble("contact_force_off", 20.0, 0.0, 1e4, "N");
@@ -121,6 +123,11 @@ class EkfEstimator final : public StateEstimator {
       contact_[i] = true;
     }
     for (int i = 0; i < legs; ++i) phase_[i] = PhaseOf(plan, i);
+    if (attitude_noise_ > 0.0) {
+      ekf_.UpdateGravityDirection(
+          sensors.imu.q_IB.normalized().toRotationMatrix().transpose() * Eigen::Vector3d::UnitZ(),
+          attitude_noise_);
+    }
     if (!ekf_.healthy()) return UpdateStatus::Fault("state estimate diverged (non-finite)");
 
     // Terrain through recent contacts, refreshed every 0.1 s.
@@ -190,6 +197,7 @@ class EkfEstimator final : public StateEstimator {
   Eigen::MatrixXd J_;
   Eigen::VectorXd Q_;
   double gravity_{9.81};
+  double attitude_noise_{0.01};
   double contact_on_{40.0}, contact_off_{20.0}, claw_force_{15.0};
   double dt_default_{0.0025};
   bool on_skates_{true};

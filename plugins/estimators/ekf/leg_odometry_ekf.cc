@@ -130,6 +130,32 @@ void LegOdometryEkf::UpdateContact(int leg, const Eigen::Vector3d& p_BWi_B) {
   P_ = 0.5 * (P_ + P_.transpose());
 }
 
+void LegOdometryEkf::UpdateGravityDirection(const Eigen::Vector3d& z_B, double sigma) {
+  const Eigen::Vector3d predicted_B = R_.transpose() * Eigen::Vector3d::UnitZ();
+  const Eigen::Vector3d residual = z_B - predicted_B;
+  // R = R̂ Exp(δθ): Rᵀ e_z ≈ R̂ᵀ e_z + [R̂ᵀ e_z]× δθ.
+  Eigen::Matrix<double, 3, Eigen::Dynamic, 0, 3, kMaxState> H;
+  H.setZero(3, n_);
+  H.block<3, 3>(0, kTheta) = Skew(predicted_B);
+  const Eigen::Matrix<double, Eigen::Dynamic, 3, 0, kMaxState, 3> PHt = P_ * H.transpose();
+  Eigen::Matrix3d S = H * PHt;
+  S.diagonal().array() += sigma * sigma;
+  const Eigen::Matrix<double, Eigen::Dynamic, 3, 0, kMaxState, 3> K = PHt * S.inverse();
+  ApplyCorrection(K * residual);
+  P_ -= K * H * P_;
+  P_ = 0.5 * (P_ + P_.transpose());
+}
+
+void LegOdometryEkf::ApplyCorrection(
+    const Eigen::Matrix<double, Eigen::Dynamic, 1, 0, kMaxState, 1>& dx) {
+  p_ += dx.segment<3>(kP);
+  v_ += dx.segment<3>(kV);
+  R_ = R_ * QuaternionExp(dx.segment<3>(kTheta)).toRotationMatrix();
+  b_a_ += dx.segment<3>(kBa);
+  b_g_ += dx.segment<3>(kBg);
+  for (int i = 0; i < num_legs_; ++i) feet_[i] += dx.segment<3>(Foot(i));
+}
+
 void LegOdometryEkf::ResetContact(int leg, const Eigen::Vector3d& p_BWi_B) {
   feet_[leg] = p_ + R_ * p_BWi_B;
   // The new anchor is the torso position plus a kinematic offset: it is correlated with every

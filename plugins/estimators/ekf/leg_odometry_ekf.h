@@ -38,6 +38,10 @@ class LegOdometryEkf {
                const bool* in_contact, const Eigen::Vector3d* glide_I);
   // Kinematic measurement of leg i's contact relative to the torso, in B.
   void UpdateContact(int leg, const Eigen::Vector3d& p_BWi_B);
+  // The IMU's own attitude (its AHRS output) as a measurement of the gravity direction in B,
+  // z_B = Rᵀ e_z, with `sigma` per axis: it makes roll and pitch observable while the skates
+  // glide (leg odometry alone sees no velocity along the glide to correct them with).
+  void UpdateGravityDirection(const Eigen::Vector3d& z_B, double sigma);
   // Re-anchors a leg's contact state at touch-down (decorrelated, large uncertainty).
   void ResetContact(int leg, const Eigen::Vector3d& p_BWi_B);
 
@@ -53,6 +57,7 @@ class LegOdometryEkf {
 
  private:
   int Foot(int leg) const { return 15 + 3 * leg; }
+  void ApplyCorrection(const Eigen::Matrix<double, Eigen::Dynamic, 1, 0, kMaxState, 1>& dx);
   int n_{15};
   int num_legs_{0};
   EkfNoise noise_;

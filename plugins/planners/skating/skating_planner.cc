@@ -261,7 +261,7 @@ class SkatingPlanner final : public MotionPlanner {
   GaitTiming timing_;
   double dt_{0.0025};
   double lean_{0.03}, lean_crossing_{0.3}, swing_height_{0.06}, com_forward_{0.0};
-  double push_extra_nominal_{0.02}, push_length_max_{0.22}, speed_gain_{0.3};
+  double push_extra_nominal_{0.0}, push_length_max_{0.16}, speed_gain_{0.3};
   double max_speed_{1.0}, max_yaw_rate_{0.3};
   double height_{0.5};
   Eigen::Vector3d nominal_p_BWi_[4];
