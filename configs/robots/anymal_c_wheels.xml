@@ -17,6 +17,10 @@
     <param name="mu_push" value="0.6"/>
   </skate>
   <estimator class="skate::EkfEstimator"/>
-  <planner class="skate::SkatingPlanner"/>
+  <planner class="skate::SkatingPlanner">
+    <!-- The heavier torso's COM sits slightly right of B: a wider lean keeps it toward the
+         pushing leg at every push start. -->
+    <param name="lean" value="0.045"/>
+  </planner>
   <controller class="skate::VmcController"/>
 </skate_robot>
