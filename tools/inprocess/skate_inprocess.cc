@@ -307,7 +307,7 @@ void WriteTrace(std::FILE* f, const sim::GroundTruth& gt, const RobotState& stat
 int main(int argc, char** argv) {
   CLI::App app{"Physics and controller plugins in one process (no DDS)", "skate-inprocess"};
   std::string config_path, world_path, log_path, trace_path;
-  double duration = 10.0, speed = 0.35, start = 1.0, yaw_rate = 0.0, window_start = 2.0;
+  double duration = 20.0, speed = 0.35, start = 1.0, yaw_rate = 0.0, window_start = 2.0;
   std::uint64_t seed = 1;
   bool verbose = false, ground_truth_sensors = false;
   app.add_option("config", config_path, "Robot config XML")->required();
