@@ -123,36 +123,36 @@ RunMetrics ComputeRunMetrics(const RunInfo& info) {
   };
   if (info.skating) {
     long front_steps = 0, front_contact = 0, claw_outside = 0, steps = 0;
-    double wheel_sum = 0, base_sum = 0;
+    // Rolling without slip: each wheel's rim speed against the base's forward speed (heading
+    // frame, signed), summed over the steps that wheel glides on the ground.
+    std::vector<double> wheel_sum(legs, 0.0), base_sum(legs, 0.0);
     for (size_t r = w0; r < n; ++r) {
       ++steps;
-      bool all_glide = true;
+      const double yaw = Heading(Quat(gt, r, c_q).toRotationMatrix());
+      const double v_forward = std::cos(yaw) * gt.At(r, c_vx) + std::sin(yaw) * gt.At(r, c_vx + 1);
       for (int i = 0; i < legs; ++i) {
         const int phase = phase_at(r, i);
-        if (phase != 0) all_glide = false;
+        const bool gliding = gt.At(r, glide_col[i]) > 1.0;
         if (info.leg_x[i] > 0) {
           ++front_steps;
-          if (gt.At(r, glide_col[i]) > 1.0) ++front_contact;
+          if (gliding) ++front_contact;
         }
         if (phase != 1 && gt.At(r, claw_col[i]) > 5.0) ++claw_outside;
-      }
-      if (all_glide && info.wheel_radius > 0) {
-        const Eigen::Matrix3d R = Quat(gt, r, c_q).toRotationMatrix();
-        const double v_along =
-            R.col(0).dot(Eigen::Vector3d(gt.At(r, c_vx), gt.At(r, c_vx + 1), gt.At(r, c_vx + 2)));
-        for (int i = 0; i < legs; ++i) {
-          if (info.leg_x[i] > 0) {
-            wheel_sum += std::abs(gt.At(r, wheel_col[i])) * info.wheel_radius;
-            base_sum += std::abs(v_along);
-          }
+        if (info.wheel_radius > 0 && phase == 0 && gliding) {
+          wheel_sum[i] += gt.At(r, wheel_col[i]) * info.wheel_radius;
+          base_sum[i] += v_forward;
         }
+      }
+    }
+    double wheel_error = 0.0;
+    for (int i = 0; i < legs; ++i) {
+      if (std::abs(base_sum[i]) > 1e-9) {
+        wheel_error = std::max(wheel_error, std::abs(wheel_sum[i] / base_sum[i] - 1.0));
       }
     }
     v["front_wheel_contact"] = front_steps ? static_cast<double>(front_contact) / front_steps : 0;
     v["claw_contact_outside_push"] = steps ? static_cast<double>(claw_outside) / (steps * legs) : 0;
-    if (info.wheel_radius > 0) {
-      v["wheel_speed_error"] = base_sum > 0 ? std::abs(wheel_sum - base_sum) / base_sum : 1.0;
-    }
+    if (info.wheel_radius > 0) v["wheel_speed_error"] = wheel_error;
     // Pushes: which leg, did its claw bite, and where was the COM when it began.
     int pushes = 0, bitten = 0, alternations = 0, last_leg = -1;
     double min_shift = 1e9, last_com_lateral = 0;
