@@ -4,7 +4,6 @@
 // 2.5 ms loop, the target well under 20 µs.
 
 #include <benchmark/benchmark.h>
-#include <libalglib/optimization.h>
 
 #include <algorithm>
 #include <chrono>
@@ -12,6 +11,7 @@
 #include <random>
 #include <vector>
 
+#include "../../tests/support/alglib_qp.h"
 #include "skate/config/robot_config.h"
 #include "skate/math/so3.h"
 #include "skate/qp/dense_qp.h"
@@ -135,43 +135,11 @@ void BM_DenseQp(benchmark::State& st) {
 }
 BENCHMARK(BM_DenseQp);
 
-void SolveAlglib(const QpProblem& p, alglib::real_1d_array* x) {
-  const int n = p.num_variables(), me = p.num_equalities(), mi = p.num_inequalities();
-  alglib::real_2d_array a, c;
-  alglib::real_1d_array b, scale;
-  alglib::integer_1d_array ct;
-  a.setlength(n, n);
-  b.setlength(n);
-  scale.setlength(n);
-  for (int r = 0; r < n; ++r) {
-    b[r] = p.g[r];
-    scale[r] = 1;
-    for (int j = 0; j < n; ++j) a[r][j] = p.G(r, j);
-  }
-  c.setlength(me + mi, n + 1);
-  ct.setlength(me + mi);
-  for (int r = 0; r < me + mi; ++r) {
-    for (int j = 0; j < n; ++j) c[r][j] = r < me ? p.A_eq(r, j) : p.A_in(r - me, j);
-    c[r][n] = r < me ? p.b_eq[r] : p.b_in[r - me];
-    ct[r] = r < me ? 0 : -1;
-  }
-  alglib::minqpstate state;
-  alglib::minqpreport rep;
-  alglib::minqpcreate(n, state);
-  alglib::minqpsetquadraticterm(state, a);
-  alglib::minqpsetlinearterm(state, b);
-  alglib::minqpsetlc(state, c, ct);
-  alglib::minqpsetscale(state, scale);
-  alglib::minqpsetalgobleic(state, 0, 0, 1e-10, 0);
-  alglib::minqpoptimize(state);
-  alglib::minqpresults(state, *x, rep);
-}
-
 void BM_AlglibQp(benchmark::State& st) {
   const auto problems = Problems();
-  alglib::real_1d_array x;
   size_t i = 0;
-  for (auto _ : st) SolveAlglib(problems[i++ % problems.size()], &x);
+  for (auto _ : st)
+    benchmark::DoNotOptimize(test::SolveWithAlglib(problems[i++ % problems.size()]));
 }
 BENCHMARK(BM_AlglibQp);
 
@@ -213,14 +181,13 @@ void Distributions() {
   DenseQpSolver solver;
   QpSolution s;
   std::vector<double> ours, theirs;
-  alglib::real_1d_array x;
   for (int rep = 0; rep < 10; ++rep) {
     for (const QpProblem& p : problems) {
       auto t0 = Clock::now();
       solver.Solve(p, &s);
       ours.push_back(std::chrono::duration<double, std::micro>(Clock::now() - t0).count());
       t0 = Clock::now();
-      SolveAlglib(p, &x);
+      benchmark::DoNotOptimize(test::SolveWithAlglib(p));
       theirs.push_back(std::chrono::duration<double, std::micro>(Clock::now() - t0).count());
     }
   }

@@ -2,10 +2,10 @@
 // shape, agreement with ALGLIB (GPL; linked by this test only), infeasibility reports.
 
 #include <gtest/gtest.h>
-#include <libalglib/optimization.h>
 
 #include <random>
 
+#include "../support/alglib_qp.h"
 #include "skate/math/so3.h"
 #include "skate/qp/dense_qp.h"
 
@@ -110,42 +110,6 @@ QpProblem RandomFeasibleProblem(std::mt19937& rng, int n, int me, int mi) {
   return p;
 }
 
-// ALGLIB's dense interior-point solution of the same problem.
-Eigen::VectorXd SolveWithAlglib(const QpProblem& p) {
-  const int n = p.num_variables(), me = p.num_equalities(), mi = p.num_inequalities();
-  alglib::real_2d_array a, c;
-  alglib::real_1d_array b, x, s;
-  alglib::integer_1d_array ct;
-  a.setlength(n, n);
-  b.setlength(n);
-  s.setlength(n);
-  for (int i = 0; i < n; ++i) {
-    b[i] = p.g[i];
-    s[i] = 1.0;
-    for (int j = 0; j < n; ++j) a[i][j] = p.G(i, j);
-  }
-  c.setlength(me + mi, n + 1);
-  ct.setlength(me + mi);
-  for (int r = 0; r < me + mi; ++r) {
-    for (int j = 0; j < n; ++j) c[r][j] = r < me ? p.A_eq(r, j) : p.A_in(r - me, j);
-    c[r][n] = r < me ? p.b_eq[r] : p.b_in[r - me];
-    ct[r] = r < me ? 0 : -1;
-  }
-  alglib::minqpstate state;
-  alglib::minqpreport rep;
-  alglib::minqpcreate(n, state);
-  alglib::minqpsetquadraticterm(state, a);
-  alglib::minqpsetlinearterm(state, b);
-  alglib::minqpsetlc(state, c, ct);
-  alglib::minqpsetscale(state, s);
-  // BLEIC is ALGLIB's active-set method: it reaches the vertex exactly where IPM stops short.
-  alglib::minqpsetalgobleic(state, 0.0, 0.0, 1e-13, 0);
-  alglib::minqpoptimize(state);
-  alglib::minqpresults(state, x, rep);
-  EXPECT_GT(rep.terminationtype, 0);
-  return Eigen::Map<const Eigen::VectorXd>(x.getcontent(), n);
-}
-
 TEST(DenseQp, KktHoldsOnContactForceProblems) {
   std::mt19937 rng(1);
   DenseQpSolver solver;
@@ -186,7 +150,9 @@ TEST(DenseQp, MatchesAlglib) {
     const QpProblem p =
         trial % 2 ? ContactForceProblem(rng) : RandomFeasibleProblem(rng, 12, 3, 20);
     ASSERT_EQ(solver.Solve(p, &s), QpStatus::kOptimal);
-    const Eigen::VectorXd reference = SolveWithAlglib(p);
+    int termination = 0;
+    const Eigen::VectorXd reference = test::SolveWithAlglib(p, &termination);
+    ASSERT_GT(termination, 0) << "ALGLIB failed on trial " << trial;
     const double scale = std::max(1.0, reference.lpNorm<Eigen::Infinity>());
     worst = std::max(worst, (Eigen::VectorXd(s.x) - reference).lpNorm<Eigen::Infinity>() / scale);
   }
