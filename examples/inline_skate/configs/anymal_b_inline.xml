@@ -1,0 +1,28 @@
+<?xml version="1.0"?>
+<!-- ANYmal-B-class robot on inline skates (examples/inline_skate): the built-in robot and
+     controller stack, with the skate model from this project's plugin library.
+     Relative paths resolve against this file: the build copies it next to anymal_b.urdf from
+     the installed SDK (share/skate/configs/robots). The plugin is found through
+     SKATE_PLUGIN_PATH (or add library="path/to/libinline_skate.so" to <skate>). -->
+<skate_robot name="anymal_b_inline" format="1">
+  <urdf file="anymal_b.urdf"/>
+  <legs>
+    <leg name="LF" foot_frame="LF_FOOT" nominal_joint_positions="0.03 0.4 -0.8"/>
+    <leg name="RF" foot_frame="RF_FOOT" nominal_joint_positions="-0.03 0.4 -0.8"/>
+    <leg name="LH" foot_frame="LH_FOOT" nominal_joint_positions="0.03 -0.4 0.8"/>
+    <leg name="RH" foot_frame="RH_FOOT" nominal_joint_positions="-0.03 -0.4 0.8"/>
+  </legs>
+  <rates control_hz="400" physics_hz="1200"/>
+  <dds domain="0" profile="loopback"/>
+  <skate model="inline::InlineSkate">
+    <param name="wheel_radius" value="0.03"/>
+    <param name="wheelbase" value="0.07"/>
+    <param name="axle_height" value="-0.01"/>
+    <param name="rolling_resistance" value="0.015"/>
+    <param name="mu_lateral" value="0.5"/>
+    <param name="mu_push" value="0.6"/>
+  </skate>
+  <estimator class="skate::EkfEstimator"/>
+  <planner class="skate::SkatingPlanner"/>
+  <controller class="skate::VmcController"/>
+</skate_robot>
