@@ -11,4 +11,6 @@ skate_add_test_plugin(skate_test_good good_plugin.cc)
 skate_add_test_plugin(skate_test_no_entry no_entry_plugin.cc)
 skate_add_test_plugin(skate_test_abi_mismatch good_plugin.cc)
 target_compile_definitions(skate_test_abi_mismatch PRIVATE SKATE_SDK_ABI_VERSION_OVERRIDE=99)
-add_custom_target(skate_test_plugins DEPENDS skate_test_good skate_test_no_entry skate_test_abi_mismatch)
+skate_add_test_plugin(skate_test_failing failing_plugins.cc)
+add_custom_target(skate_test_plugins DEPENDS skate_test_good skate_test_no_entry skate_test_abi_mismatch
+                  skate_test_failing)
