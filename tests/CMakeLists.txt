@@ -27,6 +27,7 @@ add_subdirectory(test_plugins)
 add_subdirectory(unit)
 add_subdirectory(integration)
 add_subdirectory(sim)
+add_subdirectory(hal)
 
 # Every shipped XML validates against its schema (xmllint).
 add_test(NAME schema.validate_configs
