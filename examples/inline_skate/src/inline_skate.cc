@@ -122,7 +122,7 @@ class InlineSkate final : public skate::SkateModel {
     f_normal_min_ = p.GetDouble("normal_force_min", 5.0, 0.0, 1e4, "N");
     f_normal_max_ = p.GetDouble("normal_force_max", 400.0, 0.0, 1e5, "N");
     if (f_normal_max_ <= f_normal_min_) fail("expected normal_force_max > normal_force_min");
-    blend_ = p.GetDouble("contact_blend", 0.0, 0.0, 1.0, "m");
+    blend_ = p.GetDouble("contact_blend", 0.02, 0.0, 1.0, "m");
   }
 
   const SkateGeometry& Geometry() const override { return geometry_; }
@@ -138,11 +138,12 @@ class InlineSkate final : public skate::SkateModel {
       return c;
     }
     // The lowest point of each rim on the terrain. Both wheels down, the pair carries the force
-    // anywhere between them: the contact is the point midway. With contact_blend > 0 it slides
-    // onto the lower wheel as the other lifts (fully once that is contact_blend higher). The
-    // default (0) keeps the midpoint: the controller's glide spring pulls the contact point to
-    // its reference, so a point that moved onto the lower wheel as the foot pitched would move
-    // the foot and pitch it further (positive feedback; measured worse in the scenario).
+    // anywhere between them: the contact is the point midway. As one wheel lifts the contact
+    // slides onto the other, fully once it is contact_blend higher (0: always midway). The blend
+    // is wide (2 cm) because the controller's glide spring pulls the contact point to its
+    // reference: a point that jumped onto the lower wheel at a small pitch would move the foot
+    // and pitch it further. Measured in inline_straight: 5 mm and 1 mm-scale blends glide faster
+    // but let the claw touch while gliding; 2 cm keeps it clear.
     const Eigen::Vector3d axle_I = X_IF.linear().col(1);
     std::array<Eigen::Vector3d, 2> q;
     for (int k = 0; k < 2; ++k) q[k] = LowestPointOfRim(X_IF * p_FA_F_[k], axle_I, n_I);
@@ -216,7 +217,7 @@ class InlineSkate final : public skate::SkateModel {
   double mu_push_{0.0};
   double f_normal_min_{0.0};
   double f_normal_max_{0.0};
-  double blend_{0.0};
+  double blend_{0.02};
 };
 
 }  // namespace inline_skate
