@@ -43,3 +43,5 @@ add_test(NAME install.out_of_tree_plugin
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install/install_and_build_out_of_tree.sh
                  ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
 set_tests_properties(install.out_of_tree_plugin PROPERTIES LABELS integration TIMEOUT 300)
+# The example third-party plugin project (examples/inline_skate) against the installed SDK.
+add_subdirectory(install)
