@@ -11,6 +11,6 @@
     <param name="receive_timeout_ms" value="20"/>
     <param name="retries" value="50"/>
   </driver>
-  <safety command_timeout_periods="3" damping="2.0" soft_start="0.5" kp_max="1000" kd_max="100"
+  <safety command_timeout_periods="3" damping="2.0" soft_start="0.05" kp_max="1000" kd_max="100"
           position_margin="0" overspeed_factor="1.5" torque_scale="1"/>
 </skate_hal>

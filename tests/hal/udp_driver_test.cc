@@ -218,7 +218,7 @@ TEST(HalConfig, LoadsTheShippedConfigAndNamesFileAndLineOnErrors) {
   EXPECT_NE(c.robot_config.find("anymal_b_wheels.xml"), std::string::npos);
   const SafetyOptions s = ResolveSafety(c, 400.0);
   EXPECT_EQ(s.command_timeout_periods, 3);
-  EXPECT_EQ(s.soft_start_periods, 200);
+  EXPECT_EQ(s.soft_start_periods, 20);
 
   const std::string path = std::string(SKATE_BINARY_DIR) + "/tests/hal_bad_config.xml";
   {
