@@ -76,6 +76,8 @@ struct TimeoutRecord {
   std::int64_t last_command_step{-1};
   std::int64_t damping_ns{-1};  // first period in kTimeout
   std::int64_t damping_step{-1};
+  std::int64_t command_ns_at_damping{-1};  // the newest command when damping began
+  std::int64_t command_step_at_damping{-1};
 };
 
 int Run(const Options& o) {
@@ -171,10 +173,13 @@ int Run(const Options& o) {
       timeout.last_command_ns = MonotonicNs();
       timeout.last_command_step = k;
     }
-    if (s == SafetyState::kTimeout && last_state != SafetyState::kTimeout &&
-        timeout.damping_ns < 0) {
+    // The summary keeps the latest entry into the timeout (the one after a lost host; a
+    // loaded machine may also see short spurious ones, counted in "timeouts").
+    if (s == SafetyState::kTimeout && last_state != SafetyState::kTimeout) {
       timeout.damping_ns = MonotonicNs();
       timeout.damping_step = k;
+      timeout.command_ns_at_damping = timeout.last_command_ns;
+      timeout.command_step_at_damping = timeout.last_command_step;
       if (!o.quiet) {
         std::fprintf(stderr,
                      "skate-hal: step %lld: command timeout -> damping, %lld periods (%.2f ms "
@@ -345,9 +350,9 @@ int Run(const Options& o) {
       static_cast<unsigned long long>(h.tx_packets), static_cast<unsigned long long>(h.tx_errors),
       static_cast<unsigned long long>(h.timeouts));
   const double damping_ms_after_command =
-      timeout.damping_ns >= 0 ? (timeout.damping_ns - timeout.last_command_ns) * 1e-6 : -1.0;
+      timeout.damping_ns >= 0 ? (timeout.damping_ns - timeout.command_ns_at_damping) * 1e-6 : -1.0;
   const long long damping_periods =
-      timeout.damping_step >= 0 ? timeout.damping_step - timeout.last_command_step : -1;
+      timeout.damping_step >= 0 ? timeout.damping_step - timeout.command_step_at_damping : -1;
   if (!o.report.empty()) {
     std::filesystem::create_directories(o.report);
     std::FILE* f = std::fopen((o.report + "/hal_summary.json").c_str(), "w");
