@@ -16,7 +16,12 @@
     <param name="friction_across" value="0.3"/>
     <param name="mu_lateral" value="0.25"/>
   </skate>
-  <estimator class="skate::EkfEstimator"/>
+  <estimator class="skate::EkfEstimator">
+    <!-- A blade glides under any along-glide push force: the claw is known to be down from
+         the foot's pitch onto its toe, not from the estimated force. -->
+    <param name="claw_by_geometry" value="true"/>
+    <param name="imu_yaw_noise" value="0.01"/>
+  </estimator>
   <planner class="skate::SkatingPlanner"/>
   <controller class="skate::VmcController"/>
 </skate_robot>

@@ -40,6 +40,20 @@ class EkfEstimator final : public StateEstimator {
     contact_on_ = p.GetDouble("contact_force_on", 40.0, 0.0, 1e4, "N");
     contact_off_ = p.GetDouble("contact_force_off", 20.0, 0.0, 1e4, "N");
     claw_force_ = p.GetDouble("claw_force", 15.0, 0.0, 1e4, "N");
+    // How a push's claw is known to be on the ground. By force (default): the estimated contact
+    // force along the glide exceeds claw_force. By geometry: the claw's lowest point comes within
+    // claw_contact_height of the glide primitive's (the foot has pitched onto its toe), with
+    // hysteresis up to claw_release_height. On ice the force estimate from the joint torques
+    // shows the commanded push force whether or not the claw holds (a sliding blade carries
+    // none of it; the leg's inertia does), so a claw taken as planted too early drags the
+    // velocity along with the sliding foot.
+    claw_by_geometry_ = p.GetBool("claw_by_geometry", false);
+    claw_contact_height_ = p.GetDouble("claw_contact_height", claw_contact_height_, -0.1, 0.1, "m");
+    claw_release_height_ = p.GetDouble("claw_release_height", claw_release_height_, -0.1, 0.1, "m");
+    // Yaw from the IMU's attitude output (0: off, yaw from the gyro alone). Only its drift is
+    // used: the offset between it and the estimate at start-up is kept (the AHRS's absolute
+    // heading carries a per-run bias).
+    yaw_noise_ = p.GetDouble("imu_yaw_noise", yaw_noise_, 0.0, 1.0, "rad");
     initial_terrain_.offset = p.GetDouble("initial_terrain_height", 0.0, -100.0, 100.0, "m");
     dt_default_ = context.control_period;
     on_skates_ = skate_->GlidesIn(LegPhase::kStance);
@@ -54,6 +68,7 @@ class EkfEstimator final : public StateEstimator {
     history_count_ = history_next_ = 0;
     terrain_ = initial_terrain_;
     for (bool& c : contact_) c = false;
+    for (bool& c : claw_down_) c = false;
     for (LegPhase& p : phase_) p = LegPhase::kStance;
   }
 
@@ -78,9 +93,18 @@ class EkfEstimator final : public StateEstimator {
     for (int i = 0; i < legs; ++i) {
       const RobotLeg& leg = model.legs()[i];
       const LegPhase phase = plan.legs.empty() ? LegPhase::kStance : plan.legs[i].phase;
-      const ContactFrame cf =
-          skate_->ComputeContact(model.FramePose(data_, leg.foot_frame), X_IB.linear(), terrain_,
-                                 phase == LegPhase::kSwing ? LegPhase::kStance : phase);
+      const Eigen::Isometry3d X_IF = model.FramePose(data_, leg.foot_frame);
+      ContactFrame cf = skate_->ComputeContact(
+          X_IF, X_IB.linear(), terrain_, phase == LegPhase::kSwing ? LegPhase::kStance : phase);
+      bool claw_down = phase == LegPhase::kPush;
+      if (claw_by_geometry_ && on_skates_ && phase == LegPhase::kPush) {
+        // The claw's contact point against the glide primitive's, along the normal.
+        const ContactFrame glide =
+            skate_->ComputeContact(X_IF, X_IB.linear(), terrain_, LegPhase::kStance);
+        const double above = terrain_.n_I.dot(cf.p_IWi_I - glide.p_IWi_I);
+        claw_down = above < (claw_down_[i] ? claw_release_height_ : claw_contact_height_);
+        if (!claw_down) cf = glide;  // still on the blade: it glides
+      }
       p_BWi_B_[i] = X_IB.linear().transpose() * (cf.p_IWi_I - X_IB.translation());
       // Static contact force from the measured torques: τ = -J_jᵀ λ - Q_j(g).
       model.PointJacobian(data_, model.frames()[leg.foot_frame].body, cf.p_IWi_I, J_);
@@ -100,7 +124,10 @@ class EkfEstimator final : public StateEstimator {
       // (it pushes along the glide): a rolling wheel must not be taken for a planted claw.
       const Eigen::Vector3d s_I = cf.R_IT.col(0);
       const bool claw_bitten =
-          phase == LegPhase::kPush && std::abs(force_I_[i].dot(s_I)) > claw_force_;
+          claw_down && (claw_by_geometry_ || std::abs(force_I_[i].dot(s_I)) > claw_force_);
+      // The claw touching down or lifting: the contact moves to another point of the foot.
+      claw_changed_[i] = claw_by_geometry_ && claw_down != claw_down_[i];
+      claw_down_[i] = claw_down;
       glide_I_[i] = on_skates_ && !claw_bitten ? s_I : Eigen::Vector3d::Zero();
       contact_now_[i] =
           !planned_swing && (contact_[i] ? normal > contact_off_ : normal > contact_on_);
@@ -114,7 +141,7 @@ class EkfEstimator final : public StateEstimator {
       }
       // A new contact, or the same leg touching with another part (wheel -> claw at a push):
       // a new point on the ground.
-      if (!contact_[i] || phase_[i] != PhaseOf(plan, i)) {
+      if (!contact_[i] || phase_[i] != PhaseOf(plan, i) || claw_changed_[i]) {
         ekf_.ResetContact(i, p_BWi_B_[i]);
         RememberContact(ekf_.p_IWi_I(i));
       } else {
@@ -123,7 +150,10 @@ class EkfEstimator final : public StateEstimator {
       contact_[i] = true;
     }
     for (int i = 0; i < legs; ++i) phase_[i] = PhaseOf(plan, i);
-    if (attitude_noise_ > 0.0) {
+    if (attitude_noise_ > 0.0 && yaw_noise_ > 0.0) {
+      ekf_.UpdateAttitude(R_imu_offset_ * sensors.imu.q_IB.normalized().toRotationMatrix(),
+                          attitude_noise_, yaw_noise_);
+    } else if (attitude_noise_ > 0.0) {
       ekf_.UpdateGravityDirection(
           sensors.imu.q_IB.normalized().toRotationMatrix().transpose() * Eigen::Vector3d::UnitZ(),
           attitude_noise_);
@@ -179,6 +209,8 @@ class EkfEstimator final : public StateEstimator {
     const Eigen::Vector3d p_IB_I(0.0, 0.0, initial_terrain_.offset - lowest);
     for (int i = 0; i < model_->num_legs(); ++i) p_IWi_I_[i] += p_IB_I;
     ekf_.Reset(p_IB_I, sensors.imu.q_IB, p_IWi_I_);
+    // The estimate starts at the AHRS attitude: from now on only its change is measured.
+    R_imu_offset_ = ekf_.R_IB() * sensors.imu.q_IB.normalized().toRotationMatrix().transpose();
     last_time_ = sensors.time;
     last_terrain_sample_ = sensors.time;
     initialized_ = true;
@@ -199,6 +231,12 @@ class EkfEstimator final : public StateEstimator {
   double gravity_{9.81};
   double attitude_noise_{0.01};
   double contact_on_{40.0}, contact_off_{20.0}, claw_force_{15.0};
+  bool claw_by_geometry_{false};
+  double claw_contact_height_{0.0002}, claw_release_height_{0.0006};
+  double yaw_noise_{0.0};
+  Eigen::Matrix3d R_imu_offset_{Eigen::Matrix3d::Identity()};
+  bool claw_down_[kMaxLegs] = {};
+  bool claw_changed_[kMaxLegs] = {};
   double dt_default_{0.0025};
   bool on_skates_{true};
   TerrainPlane initial_terrain_, terrain_;

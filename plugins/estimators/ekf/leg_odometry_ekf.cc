@@ -146,6 +146,22 @@ void LegOdometryEkf::UpdateGravityDirection(const Eigen::Vector3d& z_B, double s
   P_ = 0.5 * (P_ + P_.transpose());
 }
 
+void LegOdometryEkf::UpdateAttitude(const Eigen::Matrix3d& R_meas, double sigma_tilt,
+                                    double sigma_yaw) {
+  // R = R̂ Exp(δθ): the residual is δθ itself, H = I on δθ.
+  const Eigen::Vector3d residual =
+      QuaternionLog(Eigen::Quaterniond(R_.transpose() * R_meas).normalized());
+  const Eigen::Vector3d z_B = R_.transpose() * Eigen::Vector3d::UnitZ();
+  Eigen::Matrix3d noise = sigma_tilt * sigma_tilt * Eigen::Matrix3d::Identity() +
+                          (sigma_yaw * sigma_yaw - sigma_tilt * sigma_tilt) * z_B * z_B.transpose();
+  const Eigen::Matrix<double, Eigen::Dynamic, 3, 0, kMaxState, 3> PHt = P_.middleCols<3>(kTheta);
+  const Eigen::Matrix3d S = PHt.middleRows<3>(kTheta) + noise;
+  const Eigen::Matrix<double, Eigen::Dynamic, 3, 0, kMaxState, 3> K = PHt * S.inverse();
+  ApplyCorrection(K * residual);
+  P_.noalias() -= K * PHt.transpose();
+  P_ = 0.5 * (P_ + P_.transpose());
+}
+
 void LegOdometryEkf::ApplyCorrection(
     const Eigen::Matrix<double, Eigen::Dynamic, 1, 0, kMaxState, 1>& dx) {
   p_ += dx.segment<3>(kP);

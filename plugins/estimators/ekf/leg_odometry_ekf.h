@@ -42,6 +42,11 @@ class LegOdometryEkf {
   // z_B = Rᵀ e_z, with `sigma` per axis: it makes roll and pitch observable while the skates
   // glide (leg odometry alone sees no velocity along the glide to correct them with).
   void UpdateGravityDirection(const Eigen::Vector3d& z_B, double sigma);
+  // The IMU's whole attitude as a measurement of R (residual Log(R̂ᵀ R_meas) in B): `sigma_tilt`
+  // per axis for roll and pitch, `sigma_yaw` about the vertical. Yaw from the AHRS drifts far
+  // less than the integrated gyro, so it keeps the heading (and the gyro's z bias) observable
+  // while the skates glide; `R_meas` must already carry the run's yaw offset (see the caller).
+  void UpdateAttitude(const Eigen::Matrix3d& R_meas, double sigma_tilt, double sigma_yaw);
   // Re-anchors a leg's contact state at touch-down (decorrelated, large uncertainty).
   void ResetContact(int leg, const Eigen::Vector3d& p_BWi_B);
 
