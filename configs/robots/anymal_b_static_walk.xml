@@ -17,6 +17,9 @@
   <estimator class="skate::EkfEstimator"/>
   <planner class="skate::WalkingPlanner">
     <param name="gait" value="static_walk"/>
+    <!-- The COM 5 cm inside the triangle of the three standing feet before a foot lifts: with
+         3 cm the tracking error left it on the diagonal (the fourth foot unloaded). -->
+    <param name="support_margin" value="0.05"/>
   </planner>
   <controller class="skate::VmcController">
     <!-- Point feet take forces along x too: the torso's x is tracked like y and z. -->

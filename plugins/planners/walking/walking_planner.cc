@@ -45,7 +45,9 @@ class WalkingPlanner final : public MotionPlanner {
     stance_ = p.GetDouble("double_support_duration", trot_ ? 0.04 : 0.45, 0.0, 5.0, "s");
     swing_height_ = p.GetDouble("swing_height", trot_ ? 0.08 : 0.07, 0.0, 0.3, "m");
     max_step_ = p.GetDouble("max_step", 0.25, 0.0, 0.6, "m");
-    feedback_ = p.GetDouble("velocity_feedback", 0.2, 0.0, 1.0, "s");
+    // A static walk's torso moves in shifts and stops: its measured velocity says nothing about
+    // the gait's mean speed, so no Raibert feedback by default there.
+    feedback_ = p.GetDouble("velocity_feedback", trot_ ? 0.2 : 0.0, 0.0, 1.0, "s");
     max_accel_ = p.GetDouble("max_acceleration", 0.5, 0.01, 10.0, "m/s²");
     max_speed_ = p.GetDouble("max_speed", 0.6, 0.0, 3.0, "m/s");
     margin_ = p.GetDouble("support_margin", 0.03, 0.0, 0.2, "m");
@@ -61,6 +63,9 @@ class WalkingPlanner final : public MotionPlanner {
       lowest = std::min(lowest, nominal_p_BWi_[i].z());
     }
     height_ = p.GetDouble("height", -lowest, 0.05, 3.0, "m");
+    // Where the COM sits relative to the torso at the nominal stance (B = I here): the static
+    // walk keeps the COM, not the torso origin, inside the support triangle.
+    com_offset_ = model.CenterOfMass(data);
     // Static-walk order: LH, LF, RH, RF (each hind leg before the front leg of its side).
     for (int i = 0; i < 4; ++i) {
       const bool front = nominal_p_BWi_[i].x() > 0, left = nominal_p_BWi_[i].y() > 0;
@@ -103,6 +108,7 @@ class WalkingPlanner final : public MotionPlanner {
             swinging_[i] = false;
           }
         } else {
+          if (!trot_) MeasureFeet(state);
           BeginSegment(segment, t, state.v_IB_I, h_I, l_I);
           segment_ = segment;
         }
@@ -119,6 +125,8 @@ class WalkingPlanner final : public MotionPlanner {
       v_ref_I = h_I * v_cmd_;
       a_ref_I.setZero();
     } else {
+      // The path the gait follows on average; the torso sways about it, shift by shift.
+      path_I_ += h_I * v_cmd_ * dt_;
       torso_shift_.Evaluate(ts, &p_ref_I, &v_ref_I, &a_ref_I);
       torso_I_ = p_ref_I;
     }
@@ -185,6 +193,7 @@ class WalkingPlanner final : public MotionPlanner {
       swinging_[i] = false;
     }
     torso_I_ = state.p_IB_I;
+    path_I_ = state.p_IB_I;
     torso_shift_ = QuinticSegment3(torso_I_, Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero(),
                                    torso_I_, Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero(), 1.0);
     v_cmd_ = 0.0;
@@ -192,6 +201,23 @@ class WalkingPlanner final : public MotionPlanner {
     segment_ = -1;
     segment_start_ = state.time;
     initialized_ = true;
+  }
+
+  // The support triangle of a static walk is where the feet are, not where they were meant to
+  // land: at a segment's start every foot is down (the last swing just ended), so the planned
+  // footholds are replaced by the measured contact points (from the estimate and kinematics).
+  void MeasureFeet(const RobotState& state) {
+    Eigen::Isometry3d X_IB = Eigen::Isometry3d::Identity();
+    X_IB.linear() = state.q_IB.toRotationMatrix();
+    X_IB.translation() = state.p_IB_I;
+    model_->UpdateKinematics(X_IB, state.q, &data_);
+    for (int i = 0; i < 4; ++i) {
+      const Eigen::Isometry3d X_IF = model_->FramePose(data_, model_->legs()[i].foot_frame);
+      const Eigen::Vector3d p =
+          skate_->ComputeContact(X_IF, X_IB.linear(), state.terrain, LegPhase::kStance).p_IWi_I;
+      foot_I_[i] = target_I_[i] = p;
+      swinging_[i] = false;
+    }
   }
 
   // Where a foot lands: under its hip at the middle of the next stance, plus a velocity
@@ -240,15 +266,26 @@ class WalkingPlanner final : public MotionPlanner {
     for (int i = 0; i < 4; ++i) {
       if (i != leg) tri[k++] = Eigen::Vector2d(h_I.dot(foot_I_[i]), l_I.dot(foot_I_[i]));
     }
-    const Eigen::Vector3d wish = torso_I_ + h_I * (v_cmd_ * segment_duration);
+    // The COM (torso plus its nominal offset in the heading frame) is what must stay inside.
+    const Eigen::Vector3d com_offset_I = com_offset_.x() * h_I + com_offset_.y() * l_I;
+    // The COM aims at the path where it will be halfway through the segment.
+    const Eigen::Vector3d wish = path_I_ + com_offset_I + h_I * (0.5 * v_cmd_ * segment_duration);
     const Eigen::Vector2d q =
         ClosestInInsetTriangle(tri, Eigen::Vector2d(h_I.dot(wish), l_I.dot(wish)), margin_);
     const Eigen::Vector3d n_I = h_I.cross(l_I);
-    const Eigen::Vector3d centroid = q.x() * h_I + q.y() * l_I + n_I.dot(torso_I_) * n_I;
-    // The step: the torso will advance by about a quarter cycle's worth.
-    const double cycle = 4.0 * segment_duration;
-    const Eigen::Vector3d torso_td = centroid + h_I * (0.25 * v_cmd_ * cycle);
-    StartSwing(leg, Foothold(leg, torso_td, h_I, l_I, cycle, v_along));
+    const Eigen::Vector3d centroid =
+        q.x() * h_I + q.y() * l_I + n_I.dot(torso_I_) * n_I - com_offset_I;
+    // The shift: a quintic from rest to rest over the segment's first part (the swing waits for
+    // it, so the COM is inside the triangle before the foot lifts). Without it the torso stayed
+    // where it started while the feet walked away from it: the walk fell in its second cycle.
+    torso_shift_ =
+        QuinticSegment3(torso_I_, Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero(), centroid,
+                        Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero(), std::max(stance_, dt_));
+    // The foot lands (at the segment's end) under its hip as seen from the path at the middle
+    // of its next stance (three segments and a shift long), so the feet stay centred on the
+    // path and the triangles follow it.
+    const double to_mid_stance = segment_duration + 0.5 * (3.0 * segment_duration + stance_);
+    StartSwing(leg, Foothold(leg, path_I_, h_I, l_I, 2.0 * to_mid_stance, v_along));
   }
 
   // The point of triangle `t`, inset by `margin` (its incircle shrunk), closest to `p`.
@@ -308,6 +345,7 @@ class WalkingPlanner final : public MotionPlanner {
   bool trot_{true};
   double swing_{0.3}, stance_{0.04}, swing_height_{0.08}, max_step_{0.25}, feedback_{0.1};
   double max_accel_{0.5}, max_speed_{0.6}, margin_{0.03}, height_{0.5};
+  Eigen::Vector3d com_offset_{Eigen::Vector3d::Zero()};
   Eigen::Vector3d nominal_p_BWi_[4];
   int walk_order_[4] = {2, 0, 3, 1};
   int trot_pair_[4] = {0, 1, 1, 0};
@@ -318,6 +356,7 @@ class WalkingPlanner final : public MotionPlanner {
   Eigen::Vector3d foot_I_[4], target_I_[4];
   bool swinging_[4] = {false, false, false, false};
   Eigen::Vector3d torso_I_{Eigen::Vector3d::Zero()};
+  Eigen::Vector3d path_I_{Eigen::Vector3d::Zero()};
   QuinticSegment3 torso_shift_;
   QuinticSegment3 swing_xy_[4];
   QuinticSegment lift_, lower_;
