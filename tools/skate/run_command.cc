@@ -87,11 +87,14 @@ int RunScenario(const RunOptions& o) {
   ScenarioConfig scenario;
   RobotConfig config;
   RunInfo info;
+  // Kept for the metrics (contact points from the model and skate); the handles keep their
+  // libraries loaded.
+  ConfiguredRobot robot;
   try {
     scenario = LoadScenario(o.scenario);
     config = LoadRobotConfig(scenario.robot_config);
     PluginLoader loader;
-    const ConfiguredRobot robot = ConfigureRobot(config, loader, RobotParts::kSkateOnly);
+    robot = ConfigureRobot(config, loader, RobotParts::kSkateOnly);
     info.total_mass = robot.model->total_mass();
     info.control_hz = config.control_hz;
     info.physics_hz = config.physics_hz;
@@ -105,6 +108,7 @@ int RunScenario(const RunOptions& o) {
       info.leg_y.push_back(p.y());
     }
     info.skating = robot.skate->GlidesIn(LegPhase::kStance);
+    for (const RobotJoint& j : robot.model->joints()) info.joints.push_back(j.name);
     for (const SkatePrimitive& p : robot.skate->Geometry().primitives) {
       if (p.kind == SkatePrimitive::Kind::kWheel) info.wheel_radius = p.radius;
     }
@@ -166,6 +170,18 @@ int RunScenario(const RunOptions& o) {
   RunMetrics metrics;
   try {
     info.report_dir = report;
+    RobotData kinematics = robot.model->MakeData();
+    info.contact_points = [&](const Eigen::Isometry3d& X_IB, const Eigen::VectorXd& q,
+                              std::vector<Eigen::Vector3d>* p_IWi_I) {
+      robot.model->UpdateKinematics(X_IB, q, &kinematics);
+      p_IWi_I->clear();
+      for (const RobotLeg& leg : robot.model->legs()) {
+        const Eigen::Isometry3d X_IF = robot.model->FramePose(kinematics, leg.foot_frame);
+        p_IWi_I->push_back(
+            robot.skate->ComputeContact(X_IF, X_IB.linear(), TerrainPlane{}, LegPhase::kStance)
+                .p_IWi_I);
+      }
+    };
     metrics = ComputeRunMetrics(info);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "skate run: %s\n", e.what());

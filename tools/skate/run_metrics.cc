@@ -1,6 +1,8 @@
 #include "run_metrics.h"
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <fstream>
 #include <sstream>
 
@@ -33,6 +35,35 @@ void RollPitch(const Eigen::Matrix3d& R, double* roll, double* pitch) {
 }
 
 double Heading(const Eigen::Matrix3d& R) { return std::atan2(R(1, 0), R(0, 0)); }
+
+// Signed distance of `p` to the convex hull of `points` (positive inside), for 3 or more points.
+double SupportMargin(std::vector<Eigen::Vector2d> points, const Eigen::Vector2d& p) {
+  std::sort(points.begin(), points.end(), [](const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
+    return a.x() < b.x() || (a.x() == b.x() && a.y() < b.y());
+  });
+  auto cross = [](const Eigen::Vector2d& o, const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
+    return (a - o).x() * (b - o).y() - (a - o).y() * (b - o).x();
+  };
+  std::vector<Eigen::Vector2d> hull(2 * points.size());
+  size_t k = 0;
+  for (size_t i = 0; i < points.size(); ++i) {  // Andrew's monotone chain, counter-clockwise
+    while (k >= 2 && cross(hull[k - 2], hull[k - 1], points[i]) <= 0) --k;
+    hull[k++] = points[i];
+  }
+  for (size_t i = points.size() - 1, t = k + 1; i-- > 0;) {
+    while (k >= t && cross(hull[k - 2], hull[k - 1], points[i]) <= 0) --k;
+    hull[k++] = points[i];
+  }
+  hull.resize(k > 0 ? k - 1 : 0);
+  if (hull.size() < 3) return -1e9;
+  double margin = 1e9;
+  for (size_t i = 0; i < hull.size(); ++i) {
+    const Eigen::Vector2d& a = hull[i];
+    const Eigen::Vector2d d = hull[(i + 1) % hull.size()] - a;
+    margin = std::min(margin, (d.x() * (p - a).y() - d.y() * (p - a).x()) / d.norm());
+  }
+  return margin;
+}
 
 // A few numbers from a flat JSON object written by skate-host / skate-sim.
 double JsonNumber(const std::string& file, const std::string& key, double fallback) {
@@ -106,7 +137,12 @@ RunMetrics ComputeRunMetrics(const RunInfo& info) {
   const double work = gt.At(n - 1, c_work) - gt.At(w0, c_work);
   v["positive_work"] = work;
   v["mean_positive_power"] = t_window > 0 ? work / t_window : 0.0;
-  v["cot"] = path_window > 0 ? work / (info.total_mass * 9.81 * path_window) : 1e9;
+  // Eq. 5 with v_avg = net displacement over the window / its duration: a static walk's sway
+  // (or a skater's lean) lengthens the path but carries nobody anywhere.
+  const double net_window = (xy(n - 1) - xy(w0)).norm();
+  v["average_speed"] = t_window > 0 ? net_window / t_window : 0.0;
+  v["cot"] = net_window > 0 ? work / (info.total_mass * 9.81 * net_window) : 1e9;
+  v["cot_along_path"] = path_window > 0 ? work / (info.total_mass * 9.81 * path_window) : 1e9;
   v["final_heading_change"] = Heading(Quat(gt, n - 1, c_q).toRotationMatrix()) - heading0;
 
   // Skating: wheels, claws, COM shift before pushes.
@@ -224,6 +260,105 @@ RunMetrics ComputeRunMetrics(const RunInfo& info) {
   v["estimator_roll_pitch_rms"] = std::max(roll_err.value(), pitch_err.value());
   v["estimator_lateral_velocity_rms"] = vlat_err.value();
   v["estimator_vertical_velocity_rms"] = vvert_err.value();
+
+  // Walking: the commanded speed held, and the COM over the support polygon whenever three or
+  // more feet carry load. Plus derived.csv at the control rate (for the regression plots): the
+  // torso and COM in the initial heading frame, the plan and estimate beside them, every leg's
+  // phase, contact point relative to the torso (heading frame) and normal force.
+  {
+    const int p_vf = plan.Column("v_forward");
+    double v_cmd_sum = 0;
+    long v_cmd_n = 0;
+    for (size_t k = 0; k < plan.rows(); ++k) {
+      if (plan.At(k, 1) < info.window_start) continue;
+      v_cmd_sum += plan.At(k, p_vf);
+      ++v_cmd_n;
+    }
+    const double v_cmd = v_cmd_n ? v_cmd_sum / static_cast<double>(v_cmd_n) : 0.0;
+    v["commanded_speed"] = v_cmd;
+    v["speed_error"] = std::abs(v_cmd) > 1e-6
+                           ? std::abs(v["average_speed"] - std::abs(v_cmd)) / std::abs(v_cmd)
+                           : 0;
+    std::vector<int> q_col, fz_col(legs);
+    for (const std::string& j : info.joints) q_col.push_back(gt.Column("q_" + j));
+    for (int i = 0; i < legs; ++i) fz_col[i] = gt.Column(info.legs[i] + "_f_z");
+    std::FILE* out = std::fopen((info.report_dir + "/derived.csv").c_str(), "w");
+    if (out) {
+      std::fprintf(out,
+                   "time,along,lateral,height,com_along,com_lateral,com_height,est_lateral,"
+                   "est_height,plan_lateral,plan_height,support_margin");
+      for (const std::string& leg : info.legs) {
+        std::fprintf(out, ",phase_%s,foot_x_%s,foot_y_%s,fz_%s", leg.c_str(), leg.c_str(),
+                     leg.c_str(), leg.c_str());
+      }
+      std::fprintf(out, "\n");
+    }
+    Eigen::VectorXd q(static_cast<Eigen::Index>(q_col.size()));
+    std::vector<Eigen::Vector3d> feet;
+    double min_margin = 1e9;
+    long supported_rows = 0;
+    const Eigen::Vector2d origin = xy(0);
+    for (size_t k = 1; k < est.rows() && k < plan.rows(); ++k) {
+      const size_t r = std::min(n - 1, k * static_cast<size_t>(substeps) - 1);
+      const double t = gt.At(r, c_t);
+      const Eigen::Matrix3d R = Quat(gt, r, c_q).toRotationMatrix();
+      const Eigen::Vector2d com(gt.At(r, c_comx), gt.At(r, c_comx + 1));
+      double margin = std::nan("");
+      feet.clear();
+      if (info.contact_points) {
+        Eigen::Isometry3d X_IB = Eigen::Isometry3d::Identity();
+        X_IB.linear() = R;
+        X_IB.translation() = Eigen::Vector3d(gt.At(r, c_x), gt.At(r, c_y), gt.At(r, c_z));
+        for (size_t j = 0; j < q_col.size(); ++j)
+          q[static_cast<Eigen::Index>(j)] = gt.At(r, q_col[j]);
+        info.contact_points(X_IB, q, &feet);
+        // The support triangle while a leg swings: legs the plan has in stance whose feet touch
+        // (> 1 N); a swing foot still loaded at lift-off or already at touch-down does not
+        // count. (With all feet down the margin is logged, not judged: a shift between two
+        // triangles crosses a diagonal.)
+        std::vector<Eigen::Vector2d> loaded;
+        int swinging = 0;
+        for (int i = 0; i < legs && i < static_cast<int>(feet.size()); ++i) {
+          if (phase_at(r, i) == 2) ++swinging;
+          if (phase_at(r, i) != 2 && gt.At(r, fz_col[i]) > 1.0)
+            loaded.emplace_back(feet[i].x(), feet[i].y());
+        }
+        if (loaded.size() >= 3) margin = SupportMargin(loaded, com);
+        if (loaded.size() >= 3 && swinging > 0) {
+          if (t >= info.window_start) {
+            min_margin = std::min(min_margin, margin);
+            ++supported_rows;
+          }
+        }
+      }
+      if (!out) continue;
+      const Eigen::Matrix3d R_est = Quat(est, k, e_q).toRotationMatrix();
+      const Eigen::Vector3d n_est(est.At(k, e_n), est.At(k, e_n + 1), est.At(k, e_n + 2));
+      const Eigen::Matrix3d R_IC = ControlFrameRotation(n_est, R_est);
+      const Eigen::Vector3d plan_I =
+          R_IC * Eigen::Vector3d(plan.At(k, p_x), plan.At(k, p_x + 1), plan.At(k, p_x + 2));
+      const Eigen::Vector2d base = xy(r) - origin;
+      const Eigen::Vector2d com_rel = com - origin;
+      const Eigen::Vector2d est_rel = Eigen::Vector2d(est.At(k, e_x), est.At(k, e_x + 1)) - origin;
+      const Eigen::Vector2d plan_rel = plan_I.head<2>() - origin;
+      std::fprintf(out, "%.4f,%.5f,%.5f,%.5f,%.5f,%.5f,%.5f,%.5f,%.5f,%.5f,%.5f,%.5f", t,
+                   h.dot(base), l.dot(base), gt.At(r, c_z), h.dot(com_rel), l.dot(com_rel),
+                   gt.At(r, c_comx + 2), l.dot(est_rel), est.At(k, e_x + 2), l.dot(plan_rel),
+                   plan_I.z(), std::isnan(margin) ? 0.0 : margin);
+      const double yaw = Heading(R);
+      const Eigen::Vector2d hb(std::cos(yaw), std::sin(yaw)), lb(-hb.y(), hb.x());
+      for (int i = 0; i < legs; ++i) {
+        Eigen::Vector2d rel = Eigen::Vector2d::Zero();
+        if (i < static_cast<int>(feet.size())) rel = feet[i].head<2>() - xy(r);
+        std::fprintf(out, ",%d,%.5f,%.5f,%.2f", phase_at(r, i), hb.dot(rel), lb.dot(rel),
+                     gt.At(r, fz_col[i]));
+      }
+      std::fprintf(out, "\n");
+    }
+    if (out) std::fclose(out);
+    v["com_support_margin"] = supported_rows ? min_margin : 0.0;
+    v["three_foot_support_rows"] = static_cast<double>(supported_rows);
+  }
 
   const std::string host = info.report_dir + "/host_summary.json";
   v["loop_compute_p50_us"] = JsonNumber(host, "compute_p50_us", -1);

@@ -4,9 +4,13 @@
 // processes' summaries. Everything physical comes from the ground truth; tracking compares the
 // plan with the estimate the controller acted on; estimator errors compare it with the truth.
 
+#include <functional>
 #include <map>
 #include <string>
 #include <vector>
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
 
 namespace skate::tools {
 
@@ -21,6 +25,13 @@ struct RunInfo {
   double physics_hz{1200.0};
   double window_start{2.0};  // s: speed and COT over [window_start, end]
   bool skating{true};
+  // Contact points of every leg (in I) for a base pose and joint positions (config joint order),
+  // from the robot model and skate: the walking metrics (COM in the support polygon) and the
+  // derived log need them. Empty: skipped.
+  std::function<void(const Eigen::Isometry3d& X_IB, const Eigen::VectorXd& q,
+                     std::vector<Eigen::Vector3d>* p_IWi_I)>
+      contact_points;
+  std::vector<std::string> joints;  // config order, for the q_<joint> columns
 };
 
 struct RunMetrics {
