@@ -15,3 +15,17 @@ add_test(NAME regression.determinism
                  ${PROJECT_SOURCE_DIR}/configs/scenarios/wheels_straight.xml
                  ${PROJECT_BINARY_DIR}/report/determinism)
 set_tests_properties(regression.determinism PROPERTIES LABELS regression TIMEOUT 600)
+
+# `skate regress`: every scenario, the Table I gaits five times each (seeds vary the IMU noise,
+# trials 2..5 the ground friction by ±10 %), two runs at a time; --check asserts the COT bands
+# and ratios of configs/reference/cot_bands.csv, every Table I cell filled with std > 0 and
+# every figure a non-empty PNG (gnuplot). Serial: it already keeps two cores busy.
+find_program(SKATE_GNUPLOT gnuplot)
+if(SKATE_GNUPLOT)
+  add_test(NAME regression.regress
+           COMMAND skate regress --configs ${PROJECT_SOURCE_DIR}/configs
+                   --report ${PROJECT_BINARY_DIR}/report/regress --check)
+  set_tests_properties(regression.regress PROPERTIES LABELS regression TIMEOUT 900 RUN_SERIAL TRUE)
+else()
+  message(STATUS "gnuplot not found: regression.regress (Table I and figures) skipped")
+endif()

@@ -2,6 +2,7 @@
 // Subcommands of the `skate` front end. Each returns the process exit code.
 
 #include <string>
+#include <vector>
 
 namespace skate::tools {
 
@@ -19,5 +20,17 @@ struct RunOptions {
 };
 // Runs a scenario through skate-sim and skate-host over DDS and checks its criteria.
 int RunScenario(const RunOptions& options);
+
+struct RegressOptions {
+  std::string configs{"configs"};        // holds scenarios/ and reference/
+  std::string report{"report/regress"};  // report folder
+  int trials{5};                         // per Table I gait
+  int jobs{2};                           // runs at a time
+  bool vary_friction{true};              // trials 2.. scale the world's friction (±10 %)
+  bool check{false};                     // exit 1 when a band, ratio, cell or plot fails
+  std::vector<std::string> only;         // scenario names (default: all)
+};
+// Runs every scenario (the Table I gaits several times), writes Table I and the figures.
+int RunRegress(const RegressOptions& options);
 
 }  // namespace skate::tools

@@ -31,7 +31,28 @@ int main(int argc, char** argv) {
   run->add_option("--seed", run_options.seed, "Override the scenario's seed");
   run->add_flag("-q,--quiet", run_options.quiet, "Only the JSON summary");
 
+  skate::tools::RegressOptions regress_options;
+  CLI::App* regress = app.add_subcommand(
+      "regress",
+      "Run every scenario (Table I gaits several times), write Table I and figures (gnuplot)");
+  regress->add_option("--configs", regress_options.configs,
+                      "Folder with scenarios/ and reference/ (default ./configs)");
+  regress->add_option("--report", regress_options.report, "Report folder (default report/regress)");
+  regress->add_option("--trials", regress_options.trials, "Trials per Table I gait (default 5)")
+      ->check(CLI::Range(1, 50));
+  regress->add_option("-j,--jobs", regress_options.jobs, "Runs at a time (default 2)")
+      ->check(CLI::Range(1, 14));
+  regress->add_option("--only", regress_options.only, "Only these scenarios (names)");
+  bool fixed_friction = false;
+  regress->add_flag("--fixed-friction", fixed_friction,
+                    "Keep the world's friction in every trial (default: ±10 %)");
+  regress->add_flag("--check", regress_options.check,
+                    "Exit 1 unless the COT bands and ratios hold, every Table I cell has a spread "
+                    "and every plot is a PNG");
+
   CLI11_PARSE(app, argc, argv);
+  regress_options.vary_friction = !fixed_friction;
+  if (regress->parsed()) return skate::tools::RunRegress(regress_options);
   if (run->parsed()) return skate::tools::RunScenario(run_options);
   if (check->parsed()) return skate::tools::RunCheck(config);
   if (plugins->parsed()) return skate::tools::RunPlugins(verbose);

@@ -1,0 +1,281 @@
+// `skate regress`: every scenario of configs/scenarios through `skate run` (two at a time), the
+// paper's Table I gaits (skating on wheels, static walk, trot) five times each with varied
+// seeds (IMU noise) and ground friction, then a report folder: Table I in Markdown and CSV
+// beside the paper's numbers, the COT bands and ratios checked, and gnuplot figures.
+
+#include <fcntl.h>
+#include <signal.h>
+#include <spawn.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <regex>
+#include <sstream>
+#include <thread>
+
+#include "commands.h"
+#include "regress_report.h"
+#include "skate/config/scenario_config.h"
+
+extern char** environ;
+
+namespace skate::tools {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string ReadText(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw std::runtime_error("cannot read " + path);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+// The friction of trial k (1-based): nominal first, then ±10 % and ±5 %.
+double FrictionScale(int trial) {
+  static const double kScales[] = {1.0, 0.9, 1.1, 0.95, 1.05};
+  return kScales[(trial - 1) % 5];
+}
+
+// Writes a copy of `scenario` into `dir` whose world is a copy of the scenario's world with
+// every friction coefficient scaled. Paths become absolute. Returns the new scenario file, or
+// the original when the world refers to other files (height maps) or the scale is 1.
+std::string VariedScenario(const ScenarioConfig& scenario, double friction_scale,
+                           const std::string& dir, std::string* note) {
+  if (std::abs(friction_scale - 1.0) < 1e-12) return scenario.file;
+  std::string world = ReadText(scenario.world_file);
+  if (world.find(" file=") != std::string::npos) {
+    *note = "world refers to other files: friction not varied";
+    return scenario.file;
+  }
+  const std::regex friction("friction=\"([0-9.eE+-]+)\"");
+  std::string varied;
+  auto it = std::sregex_iterator(world.begin(), world.end(), friction);
+  size_t last = 0;
+  for (; it != std::sregex_iterator(); ++it) {
+    const std::smatch& m = *it;
+    varied += world.substr(last, static_cast<size_t>(m.position(0)) - last);
+    char buf[64];
+    std::snprintf(buf, sizeof(buf), "friction=\"%.4f\"", std::stod(m[1].str()) * friction_scale);
+    varied += buf;
+    last = static_cast<size_t>(m.position(0) + m.length(0));
+  }
+  varied += world.substr(last);
+  const std::string world_copy = dir + "/world.xml";
+  std::ofstream(world_copy) << varied;
+  std::string text = ReadText(scenario.file);
+  text = std::regex_replace(text, std::regex("(<robot[^>]*config=\")[^\"]*\""),
+                            "$1" + scenario.robot_config + "\"");
+  text = std::regex_replace(text, std::regex("(<world[^>]*file=\")[^\"]*\""),
+                            "$1" + world_copy + "\"");
+  const std::string scenario_copy = dir + "/scenario.xml";
+  std::ofstream(scenario_copy) << text;
+  char buf[96];
+  std::snprintf(buf, sizeof(buf), "friction x%.2f", friction_scale);
+  *note = buf;
+  return scenario_copy;
+}
+
+struct Job {
+  RegressRun run;
+  std::string scenario_file;
+  pid_t pid{-1};
+  int slot{-1};
+  std::chrono::steady_clock::time_point start;
+};
+
+pid_t SpawnRun(const std::string& self, const Job& job, int domain) {
+  std::vector<std::string> args = {self,
+                                   "run",
+                                   job.scenario_file,
+                                   "--quiet",
+                                   "--seed",
+                                   std::to_string(job.run.seed),
+                                   "--domain",
+                                   std::to_string(domain),
+                                   "--report",
+                                   job.run.report};
+  std::vector<char*> argv;
+  for (const std::string& a : args) argv.push_back(const_cast<char*>(a.c_str()));
+  argv.push_back(nullptr);
+  posix_spawn_file_actions_t actions;
+  posix_spawn_file_actions_init(&actions);
+  const std::string out = job.run.report + "/run.json", err = job.run.report + "/run.log";
+  posix_spawn_file_actions_addopen(&actions, STDOUT_FILENO, out.c_str(),
+                                   O_WRONLY | O_CREAT | O_TRUNC, 0644);
+  posix_spawn_file_actions_addopen(&actions, STDERR_FILENO, err.c_str(),
+                                   O_WRONLY | O_CREAT | O_TRUNC, 0644);
+  pid_t pid = -1;
+  const int rc = posix_spawn(&pid, argv[0], &actions, nullptr, argv.data(), environ);
+  posix_spawn_file_actions_destroy(&actions);
+  if (rc != 0) throw std::runtime_error("cannot start " + self + ": " + std::strerror(rc));
+  return pid;
+}
+
+// A number (or true/false) from the one-line JSON summary of `skate run`.
+bool JsonValue(const std::string& text, const std::string& key, double* value) {
+  const size_t at = text.find("\"" + key + "\": ");
+  if (at == std::string::npos) return false;
+  const char* p = text.c_str() + at + key.size() + 4;
+  if (std::strncmp(p, "true", 4) == 0) {
+    *value = 1.0;
+  } else if (std::strncmp(p, "false", 5) == 0) {
+    *value = 0.0;
+  } else {
+    char* end = nullptr;
+    *value = std::strtod(p, &end);
+    if (end == p) return false;
+  }
+  return true;
+}
+
+void ReadSummary(RegressRun* run) {
+  std::ifstream in(run->report + "/summary.json");
+  if (!in) return;
+  std::stringstream ss;
+  ss << in.rdbuf();
+  const std::string text = ss.str();
+  double v = 0;
+  run->have_summary = JsonValue(text, "pass", &v);
+  run->pass = run->have_summary && v > 0.5;
+  for (const char* key : {"mean_positive_power", "average_speed", "mean_speed", "cot", "fell",
+                          "wall_time", "com_support_margin", "speed_error"}) {
+    if (JsonValue(text, key, &v)) run->values[key] = v;
+  }
+  const size_t f = text.find("\"failed\": [");
+  if (f != std::string::npos) {
+    const size_t e = text.find(']', f);
+    run->failed = text.substr(f + 11, e == std::string::npos ? std::string::npos : e - f - 11);
+  }
+}
+
+}  // namespace
+
+int RunRegress(const RegressOptions& o) {
+  const auto t0 = std::chrono::steady_clock::now();
+  RegressReference reference;
+  std::vector<Job> pending;
+  try {
+    reference = LoadRegressReference(o.configs + "/reference");
+    std::vector<fs::path> files;
+    for (const auto& e : fs::directory_iterator(o.configs + "/scenarios")) {
+      if (e.path().extension() == ".xml") files.push_back(e.path());
+    }
+    std::sort(files.begin(), files.end());
+    if (!o.only.empty()) {
+      std::erase_if(files, [&](const fs::path& p) {
+        return std::find(o.only.begin(), o.only.end(), p.stem().string()) == o.only.end();
+      });
+    }
+    if (files.empty()) throw std::runtime_error("no scenarios in " + o.configs + "/scenarios");
+    fs::create_directories(o.report + "/runs");
+    for (const fs::path& file : files) {
+      const ScenarioConfig scenario = LoadScenario(file.string());
+      const RegressGait* gait = reference.GaitOfScenario(scenario.name);
+      const int trials = gait ? std::max(1, o.trials) : 1;
+      for (int t = 1; t <= trials; ++t) {
+        Job job;
+        job.run.scenario = scenario.name;
+        job.run.gait = gait ? gait->gait : "";
+        job.run.trial = t;
+        // Trial 1 is the scenario as written (its seed, its world); later ones vary.
+        job.run.seed = static_cast<long long>(scenario.seed) + (t - 1);
+        job.run.report = o.report + "/runs/" + scenario.name + "_trial" + std::to_string(t);
+        fs::create_directories(job.run.report);
+        job.run.friction_scale = gait && o.vary_friction ? FrictionScale(t) : 1.0;
+        job.scenario_file =
+            VariedScenario(scenario, job.run.friction_scale, job.run.report, &job.run.note);
+        if (job.scenario_file == scenario.file) job.run.friction_scale = 1.0;
+        pending.push_back(job);
+      }
+    }
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "skate regress: %s\n", e.what());
+    return 2;
+  }
+
+  const std::string self = fs::read_symlink("/proc/self/exe").string();
+  const int jobs = std::max(1, o.jobs);
+  // DDS domains 203..232: clear of `skate run`'s default (100 + pid % 100) and the determinism
+  // test (201, 202); one per slot, offset by the pid so two regressions rarely meet.
+  const int domain_base = jobs <= 2 ? 203 + static_cast<int>(getpid() % 14) * 2 : 203;
+  std::vector<Job> running;
+  std::vector<RegressRun> done;
+  const size_t total = pending.size();
+  std::fprintf(stderr, "skate regress: %zu runs, %d at a time, report in %s\n", total, jobs,
+               o.report.c_str());
+  size_t next = 0;
+  std::vector<bool> slot_busy(static_cast<size_t>(jobs), false);
+  while (next < pending.size() || !running.empty()) {
+    while (next < pending.size() && static_cast<int>(running.size()) < jobs) {
+      Job job = pending[next++];
+      for (int s = 0; s < jobs; ++s) {
+        if (!slot_busy[static_cast<size_t>(s)]) {
+          job.slot = s;
+          slot_busy[static_cast<size_t>(s)] = true;
+          break;
+        }
+      }
+      const int domain = std::min(232, domain_base + job.slot);
+      try {
+        job.pid = SpawnRun(self, job, domain);
+      } catch (const std::exception& e) {
+        std::fprintf(stderr, "skate regress: %s\n", e.what());
+        return 3;
+      }
+      job.start = std::chrono::steady_clock::now();
+      running.push_back(job);
+    }
+    for (size_t i = 0; i < running.size();) {
+      int status = 0;
+      if (waitpid(running[i].pid, &status, WNOHANG) != running[i].pid) {
+        ++i;
+        continue;
+      }
+      Job job = running[i];
+      running.erase(running.begin() + static_cast<long>(i));
+      slot_busy[static_cast<size_t>(job.slot)] = false;
+      job.run.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -WTERMSIG(status);
+      job.run.wall =
+          std::chrono::duration<double>(std::chrono::steady_clock::now() - job.start).count();
+      ReadSummary(&job.run);
+      std::fprintf(stderr, "[%2zu/%zu] %-26s trial %d seed %lld%s%s: %s (%.1f s wall)%s%s\n",
+                   done.size() + 1, total, job.run.scenario.c_str(), job.run.trial, job.run.seed,
+                   job.run.note.empty() ? "" : ", ", job.run.note.c_str(),
+                   !job.run.have_summary ? "NO SUMMARY"
+                   : job.run.pass        ? "pass"
+                                         : "FAIL",
+                   job.run.wall, job.run.pass || job.run.failed.empty() ? "" : " failed: ",
+                   job.run.pass ? "" : job.run.failed.c_str());
+      done.push_back(job.run);
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  }
+  std::sort(done.begin(), done.end(), [](const RegressRun& a, const RegressRun& b) {
+    return a.scenario != b.scenario ? a.scenario < b.scenario : a.trial < b.trial;
+  });
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  std::vector<std::string> problems;
+  try {
+    problems = WriteRegressReport(o, reference, done, wall);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "skate regress: %s\n", e.what());
+    return 3;
+  }
+  std::fprintf(stderr, "skate regress: %zu runs in %.0f s; report %s/table1.md\n", done.size(),
+               wall, o.report.c_str());
+  for (const std::string& p : problems)
+    std::fprintf(stderr, "skate regress: CHECK %s\n", p.c_str());
+  if (o.check && !problems.empty()) return 1;
+  return 0;
+}
+
+}  // namespace skate::tools

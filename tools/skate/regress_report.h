@@ -1,0 +1,48 @@
+#pragma once
+// The report of `skate regress`: Table I (mean ± std over the trials of each gait) in Markdown
+// and CSV beside the paper's numbers, the COT bands and ratios, and gnuplot figures.
+
+#include <map>
+#include <string>
+#include <vector>
+
+#include "commands.h"
+
+namespace skate::tools {
+
+struct RegressGait {
+  std::string gait, scenario, source;
+  double paper[6] = {};  // power mean, std; velocity mean, std; COT mean, std
+};
+
+struct RegressBand {
+  std::string check, meaning;
+  double min{0.0}, max{0.0};
+};
+
+struct RegressReference {
+  std::vector<RegressGait> gaits;  // configs/reference/paper_table1.csv
+  std::vector<RegressBand> bands;  // configs/reference/cot_bands.csv
+  const RegressGait* GaitOfScenario(const std::string& scenario) const;
+};
+
+RegressReference LoadRegressReference(const std::string& dir);
+
+struct RegressRun {
+  std::string scenario, gait, report, note, failed;
+  int trial{1};
+  long long seed{1};
+  double friction_scale{1.0};
+  int exit_code{0};
+  double wall{0.0};
+  bool have_summary{false}, pass{false};
+  std::map<std::string, double> values;  // from summary.json
+};
+
+// Writes table1.md, table1.csv, runs.csv, checks.txt and plots/*.png into options.report.
+// Returns the checks that failed.
+std::vector<std::string> WriteRegressReport(const RegressOptions& options,
+                                            const RegressReference& reference,
+                                            const std::vector<RegressRun>& runs, double wall);
+
+}  // namespace skate::tools
