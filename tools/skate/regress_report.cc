@@ -407,7 +407,7 @@ std::vector<std::string> WriteRegressReport(const RegressOptions& o,
   for (const Row& r : table) {
     const double* p = r.gait->paper;
     md << "| " << r.gait->gait << " | " << r.gait->scenario << " | " << r.power.n << " | "
-       << Pm(r.power, "%.2f") << " | " << Pm(r.speed, "%.3f") << " | " << Pm(r.cot, "%.3f") << " | "
+       << Pm(r.power, "%.2f") << " | " << Pm(r.speed, "%.4f") << " | " << Pm(r.cot, "%.3f") << " | "
        << Pm(p[0], p[1], "%.2f") << " | " << Pm(p[2], p[3], "%.3f") << " | "
        << Pm(p[4], p[5], "%.3f") << " |\n";
   }
