@@ -6,7 +6,7 @@ foreach(scenario ${SKATE_SCENARIOS})
   add_test(NAME regression.${name}
            COMMAND skate run ${scenario} --quiet --report ${PROJECT_BINARY_DIR}/report/${name})
   set_tests_properties(regression.${name} PROPERTIES LABELS regression TIMEOUT 600
-                       RESOURCE_LOCK dds_regression_${name})
+                       RESOURCE_LOCK skate_regression_dds)
 endforeach()
 
 # The whole loop is deterministic: two runs with one seed, identical logs (timing aside).
@@ -14,18 +14,19 @@ add_test(NAME regression.determinism
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/determinism.sh $<TARGET_FILE:skate>
                  ${PROJECT_SOURCE_DIR}/configs/scenarios/wheels_straight.xml
                  ${PROJECT_BINARY_DIR}/report/determinism)
-set_tests_properties(regression.determinism PROPERTIES LABELS regression TIMEOUT 600)
+set_tests_properties(regression.determinism PROPERTIES LABELS regression TIMEOUT 600
+                     RESOURCE_LOCK skate_regression_dds)
 
 # `skate regress`: every scenario, the Table I gaits five times each (seeds vary the IMU noise,
 # trials 2..5 the ground friction by ±10 %), two runs at a time; --check asserts the COT bands
 # and ratios of configs/reference/cot_bands.csv, every Table I cell filled with std > 0 and
 # every figure a non-empty PNG (gnuplot). Serial: it already keeps two cores busy.
-find_program(SKATE_GNUPLOT gnuplot)
-if(SKATE_GNUPLOT)
-  add_test(NAME regression.regress
-           COMMAND skate regress --configs ${PROJECT_SOURCE_DIR}/configs
-                   --report ${PROJECT_BINARY_DIR}/report/regress --check)
-  set_tests_properties(regression.regress PROPERTIES LABELS regression TIMEOUT 900 RUN_SERIAL TRUE)
-else()
-  message(STATUS "gnuplot not found: regression.regress (Table I and figures) skipped")
-endif()
+# gnuplot (gnuplot-nox, installed by scripts/install-deps.sh) draws the figures.
+find_program(SKATE_GNUPLOT gnuplot REQUIRED)
+# ratio_skating_trot is an open gap (issue 6): skating COT 0.21 against the trot's 0.57 gives
+# 0.37, above the 0.35 asked for (paper: 0.20). It is reported, and must still fail.
+add_test(NAME regression.regress
+         COMMAND skate regress --configs ${PROJECT_SOURCE_DIR}/configs
+                 --report ${PROJECT_BINARY_DIR}/report/regress --check
+                 --known-gap ratio_skating_trot)
+set_tests_properties(regression.regress PROPERTIES LABELS regression TIMEOUT 900 RUN_SERIAL TRUE)

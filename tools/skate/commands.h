@@ -29,6 +29,9 @@ struct RegressOptions {
   bool vary_friction{true};              // trials 2.. scale the world's friction (±10 %)
   bool check{false};                     // exit 1 when a band, ratio, cell or plot fails
   std::vector<std::string> only;         // scenario names (default: all)
+  // Band or ratio checks (names as in cot_bands.csv) known to fail, each an open issue: they
+  // are reported, and must still fail (a known gap that holds is an error: drop the flag).
+  std::vector<std::string> known_gaps;
 };
 // Runs every scenario (the Table I gaits several times), writes Table I and the figures.
 int RunRegress(const RegressOptions& options);

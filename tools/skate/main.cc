@@ -49,6 +49,9 @@ int main(int argc, char** argv) {
   regress->add_flag("--check", regress_options.check,
                     "Exit 1 unless the COT bands and ratios hold, every Table I cell has a spread "
                     "and every plot is a PNG");
+  regress->add_option("--known-gap", regress_options.known_gaps,
+                      "A band/ratio check known to fail (an open issue): reported, must still "
+                      "fail; repeatable");
 
   CLI11_PARSE(app, argc, argv);
   regress_options.vary_friction = !fixed_friction;

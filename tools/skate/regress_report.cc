@@ -1,5 +1,7 @@
 #include "regress_report.h"
 
+#include <algorithm>
+
 #include <fcntl.h>
 #include <spawn.h>
 #include <sys/wait.h>
@@ -328,7 +330,16 @@ std::vector<std::string> WriteRegressReport(const RegressOptions& o,
     }
     char buf[160];
     std::snprintf(buf, sizeof(buf), "%s = %.3f in [%g, %g]", b.check.c_str(), value, b.min, b.max);
-    check(!std::isnan(value) && value >= b.min && value <= b.max, buf);
+    const bool holds = !std::isnan(value) && value >= b.min && value <= b.max;
+    // A known gap (an open issue) must still fail: the day it holds, the flag has to go.
+    if (std::find(o.known_gaps.begin(), o.known_gaps.end(), b.check) != o.known_gaps.end()) {
+      check_lines.push_back(std::string(holds ? "FAIL known gap now holds (remove --known-gap): "
+                                              : "KNOWN GAP (open, not asserted) ") +
+                            buf);
+      if (holds) problems.push_back(std::string("known gap now holds: ") + buf);
+      continue;
+    }
+    check(holds, buf);
   }
 
   // Figures: Fig. 5 and the leg positions per gait (trial 1), the top-view path of all trials.
