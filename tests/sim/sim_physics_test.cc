@@ -51,7 +51,6 @@ double Smooth(double s) {
   return s * s * s * (10.0 - 15.0 * s + 6.0 * s * s);
 }
 
-
 // ---- standing ---------------------------------------------------------------------------
 
 TEST(Stance, PointFeetStandFiveSecondsWithoutDrifting) {
