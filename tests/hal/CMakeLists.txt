@@ -9,7 +9,8 @@ skate_add_test(hal_udp_driver_test LABEL unit SOURCES udp_driver_test.cc LIBS sk
 add_dependencies(hal_udp_driver_test skate_hal_udp)
 
 # The whole hardware path (several processes). The run metrics are `skate run`'s own code.
-skate_add_test(hal_path_test LABEL integration TIMEOUT 900
+# Serial: its real-time runs measure loop timing, which parallel tests on 2 cores disturb.
+skate_add_test(hal_path_test LABEL integration TIMEOUT 900 SERIAL
   SOURCES hal_path_test.cc
           ${PROJECT_SOURCE_DIR}/tools/skate/run_metrics.cc
           ${PROJECT_SOURCE_DIR}/tools/skate/csv_table.cc
