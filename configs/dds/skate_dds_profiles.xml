@@ -23,6 +23,10 @@
   <profiles>
     <transport_descriptors>
       <transport_descriptor>
+        <transport_id>skate_udp</transport_id>
+        <type>UDPv4</type>
+      </transport_descriptor>
+      <transport_descriptor>
         <transport_id>skate_loopback_udp</transport_id>
         <type>UDPv4</type>
         <interfaceWhiteList>
@@ -89,7 +93,29 @@
       </rtps>
     </participant>
 
-    <!-- Loopback over UDP only, no SHM: used by the benchmark to compare transports. -->
+    <!-- LAN over UDP only, no SHM: skate-hal, which must survive a host killed mid-write
+         (Fast DDS 2.9's shared-memory paths throw when a peer dies holding a lock). -->
+    <participant profile_name="lan_udp_only">
+      <rtps>
+        <builtin>
+          <discovery_config>
+            <leaseDuration>
+              <sec>3</sec>
+            </leaseDuration>
+            <leaseAnnouncement>
+              <sec>1</sec>
+            </leaseAnnouncement>
+          </discovery_config>
+        </builtin>
+        <userTransports>
+          <transport_id>skate_udp</transport_id>
+        </userTransports>
+        <useBuiltinTransports>false</useBuiltinTransports>
+      </rtps>
+    </participant>
+
+    <!-- Loopback over UDP only, no SHM: skate-hal (see lan_udp_only) and the benchmark's
+         transport comparison. -->
     <participant profile_name="loopback_udp_only">
       <rtps>
         <builtin>

@@ -117,7 +117,12 @@ int Run(const Options& o) {
   const int domain = transport::ResolveDomain(config.dds_domain, o.domain);
   transport::ParticipantOptions po;
   po.domain = domain;
-  po.profile = config.dds_profile;
+  // The HAL must outlive a crashed host. Fast DDS 2.9's shared-memory paths (SHM transport,
+  // data-sharing) throw from their own threads when a peer was killed while holding a segment
+  // lock (boost::interprocess "owner died without unlocking"), which would take the safety
+  // layer down with it — seen in the host-kill test. So the HAL talks to the host over UDP only.
+  po.profile = config.dds_profile + "_udp_only";
+  po.data_sharing = false;
   po.name = "skate-hal";
   transport::Participant participant(po);
   transport::LockstepOptions lo;
