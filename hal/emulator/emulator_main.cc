@@ -160,28 +160,7 @@ class Emulator {
 
   bool Accept(long n, udp::Header* h) {
     const udp::DecodeError e = udp::DecodeHeader(rx_.data(), static_cast<std::size_t>(n), h);
-    switch (e) {
-      case udp::DecodeError::kOk:
-        break;
-      case udp::DecodeError::kShort:
-        ++health_.rx_short;
-        return false;
-      case udp::DecodeError::kOversized:
-        ++health_.rx_oversized;
-        return false;
-      case udp::DecodeError::kBadMagic:
-        ++health_.rx_bad_magic;
-        return false;
-      case udp::DecodeError::kBadVersion:
-        ++health_.rx_bad_version;
-        return false;
-      case udp::DecodeError::kBadCrc:
-        ++health_.rx_bad_crc;
-        return false;
-      default:
-        ++health_.rx_bad_length;
-        return false;
-    }
+    if (!udp::CountHeaderResult(e, &health_)) return false;
     const auto type = static_cast<udp::MessageType>(h->type);
     if ((type != udp::MessageType::kCommand && type != udp::MessageType::kStateRequest) ||
         (type == udp::MessageType::kCommand && h->num_joints != sim_.num_joints())) {

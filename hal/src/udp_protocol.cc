@@ -244,4 +244,29 @@ bool ReplayGuard::Accept(std::uint32_t session, std::uint32_t sequence) {
   return true;
 }
 
+bool CountHeaderResult(DecodeError error, DriverHealth* health) {
+  switch (error) {
+    case DecodeError::kOk:
+      return true;
+    case DecodeError::kShort:
+      ++health->rx_short;
+      return false;
+    case DecodeError::kOversized:
+      ++health->rx_oversized;
+      return false;
+    case DecodeError::kBadMagic:
+      ++health->rx_bad_magic;
+      return false;
+    case DecodeError::kBadVersion:
+      ++health->rx_bad_version;
+      return false;
+    case DecodeError::kBadCrc:
+      ++health->rx_bad_crc;
+      return false;
+    default:
+      ++health->rx_bad_length;
+      return false;
+  }
+}
+
 }  // namespace skate::hal::udp

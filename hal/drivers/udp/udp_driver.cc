@@ -150,28 +150,7 @@ class UdpDriver final : public HardwareDriver {
   // Framing, CRC, type, joints and replay; counts every rejection by kind.
   bool Accept(long n, udp::Header* h) {
     const udp::DecodeError e = udp::DecodeHeader(rx_.data(), static_cast<std::size_t>(n), h);
-    switch (e) {
-      case udp::DecodeError::kOk:
-        break;
-      case udp::DecodeError::kShort:
-        ++health_.rx_short;
-        return false;
-      case udp::DecodeError::kOversized:
-        ++health_.rx_oversized;
-        return false;
-      case udp::DecodeError::kBadMagic:
-        ++health_.rx_bad_magic;
-        return false;
-      case udp::DecodeError::kBadVersion:
-        ++health_.rx_bad_version;
-        return false;
-      case udp::DecodeError::kBadCrc:
-        ++health_.rx_bad_crc;
-        return false;
-      default:
-        ++health_.rx_bad_length;
-        return false;
-    }
+    if (!udp::CountHeaderResult(e, &health_)) return false;
     if (static_cast<udp::MessageType>(h->type) != udp::MessageType::kState ||
         h->num_joints != num_joints_ || h->session != session_) {
       ++health_.rx_unexpected;

@@ -14,6 +14,7 @@
 #include <cstddef>
 #include <cstdint>
 
+#include "skate/hal/hardware_driver.h"
 #include "skate/types.h"
 
 namespace skate::hal::udp {
@@ -78,6 +79,9 @@ std::size_t EncodeState(Header header, const SensorFrame& sensors, Buffer* out);
 
 // Checks framing, magic, version, length and CRC, then fills `*header`. Payload not read.
 DecodeError DecodeHeader(const std::uint8_t* data, std::size_t size, Header* header);
+// Counts a header rejection by kind in `health` (both ends of the link keep the same counters);
+// true when `error` is kOk.
+bool CountHeaderResult(DecodeError error, DriverHealth* health);
 // The payload of a message whose header DecodeHeader accepted. `*out` must be sized for
 // header.num_joints (SizeFor), else kBadLength.
 DecodeError DecodeCommand(const std::uint8_t* data, const Header& header, JointCommand* out);
