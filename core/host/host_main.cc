@@ -20,6 +20,7 @@
 #include "loop_timing.h"
 #include "skate/config/robot_config.h"
 #include "skate/config/scenario_config.h"
+#include "skate/periodic_timer.h"
 #include "skate/robot_setup.h"
 #include "skate/transport/dds_environment.h"
 #include "skate/transport/lockstep.h"
@@ -250,20 +251,13 @@ int Run(const Options& o) {
     }
   } else {
     // Real time: our own absolute timer; the newest sensors each period.
-    timespec next;
-    clock_gettime(CLOCK_MONOTONIC, &next);
-    const long period_ns = std::lround(period * 1e9);
+    PeriodicTimer timer(period);
     auto last = Clock::now();
     int stale = 0;
     bool have_sensors = false;
     const std::int64_t max_ticks = total_steps;
     for (std::int64_t k = 0; max_ticks < 0 || k < max_ticks; ++k) {
-      next.tv_nsec += period_ns;
-      while (next.tv_nsec >= 1000000000L) {
-        next.tv_nsec -= 1000000000L;
-        ++next.tv_sec;
-      }
-      clock_nanosleep(CLOCK_MONOTONIC, TIMER_ABSTIME, &next, nullptr);
+      timer.Wait();
       const auto now = Clock::now();
       timing.period.Add(std::chrono::duration<double>(now - last).count());
       last = now;

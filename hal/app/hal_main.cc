@@ -27,6 +27,7 @@
 #include "skate/hal/hal_config.h"
 #include "skate/hal/hardware_driver.h"
 #include "skate/hal/safety_layer.h"
+#include "skate/periodic_timer.h"
 #include "skate/robot_setup.h"
 #include "skate/transport/dds_environment.h"
 #include "skate/transport/lockstep.h"
@@ -53,22 +54,6 @@ std::int64_t MonotonicNs() {
   clock_gettime(CLOCK_MONOTONIC, &t);
   return static_cast<std::int64_t>(t.tv_sec) * 1000000000LL + t.tv_nsec;
 }
-
-struct Timer {
-  explicit Timer(double period) : period_ns(std::lround(period * 1e9)) {
-    clock_gettime(CLOCK_MONOTONIC, &next);
-  }
-  void Wait() {
-    next.tv_nsec += period_ns;
-    while (next.tv_nsec >= 1000000000L) {
-      next.tv_nsec -= 1000000000L;
-      ++next.tv_sec;
-    }
-    clock_nanosleep(CLOCK_MONOTONIC, TIMER_ABSTIME, &next, nullptr);
-  }
-  long period_ns;
-  timespec next;
-};
 
 // What the summary reports about the command timeout after a lost host.
 struct TimeoutRecord {
@@ -224,7 +209,7 @@ int Run(const Options& o) {
                    o.match_timeout);
       return 3;
     }
-    std::optional<Timer> timer;
+    std::optional<PeriodicTimer> timer;
     for (; k < steps; ++k) {
       if (sensors.step != k) {
         std::fprintf(stderr, "skate-hal: the robot sent step %lld, expected %lld\n",
@@ -282,7 +267,7 @@ int Run(const Options& o) {
                    o.match_timeout);
       return 3;
     }
-    Timer timer(period);
+    PeriodicTimer timer(period);
     auto last = Clock::now();
     bool have_sensors = false;
     std::int64_t stale = 0;

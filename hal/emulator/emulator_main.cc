@@ -31,6 +31,7 @@
 #include "skate/hal/hardware_driver.h"
 #include "skate/hal/udp_protocol.h"
 #include "skate/hal/udp_socket.h"
+#include "skate/periodic_timer.h"
 #include "skate/robot_setup.h"
 #include "skate/sim/ground_truth_log.h"
 #include "skate/sim/simulator.h"
@@ -116,9 +117,7 @@ class Emulator {
       udp::Header h;
       if (n >= 0 && Accept(n, &h)) SendState(0);
     }
-    timespec next;
-    clock_gettime(CLOCK_MONOTONIC, &next);
-    const long period_ns = std::lround(1e9 / control_hz);
+    PeriodicTimer timer(1.0 / control_hz);
     std::int64_t last_command_step = -1;
     const std::int64_t idle_periods = std::llround(o_.idle_timeout * control_hz);
     while (k_ < steps) {
@@ -137,12 +136,7 @@ class Emulator {
       Advance(watchdog ? damping_ : command_);
       SendState(watchdog ? udp::kFlagWatchdogDamping : 0);
       if (k_ - std::max<std::int64_t>(last_command_step, 0) > idle_periods) return false;
-      next.tv_nsec += period_ns;
-      while (next.tv_nsec >= 1000000000L) {
-        next.tv_nsec -= 1000000000L;
-        ++next.tv_sec;
-      }
-      clock_nanosleep(CLOCK_MONOTONIC, TIMER_ABSTIME, &next, nullptr);
+      timer.Wait();
     }
     return true;
   }

@@ -17,6 +17,7 @@
 
 #include "skate/config/robot_config.h"
 #include "skate/config/scenario_config.h"
+#include "skate/periodic_timer.h"
 #include "skate/robot_setup.h"
 #include "skate/sim/ground_truth_log.h"
 #include "skate/sim/simulator.h"
@@ -131,9 +132,7 @@ int Run(const Options& o) {
                  o.match_timeout);
     return 3;
   }
-  timespec next;
-  clock_gettime(CLOCK_MONOTONIC, &next);
-  const long period_ns = std::lround(1e9 / config.control_hz);
+  PeriodicTimer timer(1.0 / config.control_hz);
   std::int64_t last_command_step = -1;
   std::int64_t k = 0;
   for (; k < steps; ++k) {
@@ -161,14 +160,7 @@ int Run(const Options& o) {
       ToTransport(sim.ground_truth(), k, i, &truth);
     }
     truth_writer.Publish(truth);
-    if (o.realtime) {
-      next.tv_nsec += period_ns;
-      while (next.tv_nsec >= 1000000000L) {
-        next.tv_nsec -= 1000000000L;
-        ++next.tv_sec;
-      }
-      clock_nanosleep(CLOCK_MONOTONIC, TIMER_ABSTIME, &next, nullptr);
-    }
+    if (o.realtime) timer.Wait();
     if (!o.quiet && (k + 1) % static_cast<std::int64_t>(config.control_hz) == 0) {
       const auto& gt = sim.ground_truth();
       const double wall =
