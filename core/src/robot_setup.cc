@@ -16,6 +16,21 @@ std::vector<FrameMass> SkateMasses(const SkateGeometry& geometry,
   return masses;
 }
 
+std::vector<Eigen::Vector3d> NominalContactPoints(const RobotModel& model,
+                                                  const SkateModel& skate) {
+  RobotData data = model.MakeData();
+  model.UpdateKinematics(Eigen::Isometry3d::Identity(), model.NominalJointPositions(), &data);
+  std::vector<Eigen::Vector3d> points;
+  for (const RobotLeg& leg : model.legs()) {
+    points.push_back(skate
+                         .ComputeContact(model.FramePose(data, leg.foot_frame),
+                                         Eigen::Matrix3d::Identity(), TerrainPlane{},
+                                         LegPhase::kStance)
+                         .p_IWi_I);
+  }
+  return points;
+}
+
 namespace {
 
 template <class Interface>

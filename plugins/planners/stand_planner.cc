@@ -8,6 +8,7 @@
 #include "skate/plugin/motion_planner.h"
 #include "skate/plugin/plugin_abi.h"
 #include "skate/plugin/skate_model.h"
+#include "skate/robot_setup.h"
 
 namespace skate::plugins {
 
@@ -16,18 +17,9 @@ class StandPlanner final : public MotionPlanner {
   void Configure(const PluginContext& context) override {
     const RobotModel& model = *context.model;
     // Nominal contact points in B with the base level over flat ground.
-    RobotData data = model.MakeData();
-    model.UpdateKinematics(Eigen::Isometry3d::Identity(), model.NominalJointPositions(), &data);
-    nominal_p_BWi_.resize(static_cast<size_t>(model.num_legs()));
+    nominal_p_BWi_ = NominalContactPoints(model, *context.skate);
     double lowest = 0.0;
-    for (int i = 0; i < model.num_legs(); ++i) {
-      const Eigen::Isometry3d X_BF = model.FramePose(data, model.legs()[i].foot_frame);
-      nominal_p_BWi_[i] =
-          context.skate
-              ->ComputeContact(X_BF, Eigen::Matrix3d::Identity(), TerrainPlane{}, LegPhase::kStance)
-              .p_IWi_I;
-      lowest = std::min(lowest, nominal_p_BWi_[i].z());
-    }
+    for (const Eigen::Vector3d& p : nominal_p_BWi_) lowest = std::min(lowest, p.z());
     height_ = context.params->GetDouble("height", -lowest, 0.05, 3.0, "m");
   }
   void Activate() override { anchored_ = false; }

@@ -32,6 +32,11 @@ enum class RobotParts { kSkateOnly, kAll };
 SKATE_API std::vector<FrameMass> SkateMasses(const SkateGeometry& geometry,
                                              const std::vector<LegConfig>& legs);
 
+// Each leg's contact point p_BWi_B in the nominal stance, base level over flat ground (the
+// planners' reference footprint; the nominal torso height is minus the lowest z).
+SKATE_API std::vector<Eigen::Vector3d> NominalContactPoints(const RobotModel& model,
+                                                            const SkateModel& skate);
+
 // Throws ConfigError or PluginError naming the element, file and line.
 SKATE_API ConfiguredRobot ConfigureRobot(const RobotConfig& config, PluginLoader& loader,
                                          RobotParts parts);

@@ -18,6 +18,7 @@
 #include "skate/plugin/motion_planner.h"
 #include "skate/plugin/plugin_abi.h"
 #include "skate/plugin/skate_model.h"
+#include "skate/robot_setup.h"
 #include "skating_gait.h"
 
 namespace skate::plugins::skating {
@@ -51,15 +52,10 @@ class SkatingPlanner final : public MotionPlanner {
     max_speed_ = p.GetDouble("max_speed", 1.0, 0.0, 5.0, "m/s");
     max_yaw_rate_ = p.GetDouble("max_yaw_rate", 0.3, 0.0, 3.0, "rad/s");
     // Legs by role: front = the two with the larger x in the nominal stance.
-    RobotData data = model.MakeData();
-    model.UpdateKinematics(Eigen::Isometry3d::Identity(), model.NominalJointPositions(), &data);
+    const std::vector<Eigen::Vector3d> nominal = NominalContactPoints(model, *context.skate);
     double lowest = 0.0;
     for (int i = 0; i < 4; ++i) {
-      const Eigen::Isometry3d X_BF = model.FramePose(data, model.legs()[i].foot_frame);
-      nominal_p_BWi_[i] =
-          context.skate
-              ->ComputeContact(X_BF, Eigen::Matrix3d::Identity(), TerrainPlane{}, LegPhase::kStance)
-              .p_IWi_I;
+      nominal_p_BWi_[i] = nominal[i];
       lowest = std::min(lowest, nominal_p_BWi_[i].z());
     }
     // A little below the nominal stance: the hind feet then pitch nose-down soon enough when

@@ -17,6 +17,7 @@
 #include "skate/plugin/motion_planner.h"
 #include "skate/plugin/plugin_abi.h"
 #include "skate/plugin/skate_model.h"
+#include "skate/robot_setup.h"
 
 namespace skate::plugins::walking {
 
@@ -51,20 +52,17 @@ class WalkingPlanner final : public MotionPlanner {
     max_accel_ = p.GetDouble("max_acceleration", 0.5, 0.01, 10.0, "m/s²");
     max_speed_ = p.GetDouble("max_speed", 0.6, 0.0, 3.0, "m/s");
     margin_ = p.GetDouble("support_margin", 0.03, 0.0, 0.2, "m");
-    RobotData data = model.MakeData();
-    model.UpdateKinematics(Eigen::Isometry3d::Identity(), model.NominalJointPositions(), &data);
+    const std::vector<Eigen::Vector3d> nominal = NominalContactPoints(model, *skate_);
     double lowest = 0.0;
     for (int i = 0; i < 4; ++i) {
-      const Eigen::Isometry3d X_BF = model.FramePose(data, model.legs()[i].foot_frame);
-      nominal_p_BWi_[i] =
-          skate_
-              ->ComputeContact(X_BF, Eigen::Matrix3d::Identity(), TerrainPlane{}, LegPhase::kStance)
-              .p_IWi_I;
+      nominal_p_BWi_[i] = nominal[i];
       lowest = std::min(lowest, nominal_p_BWi_[i].z());
     }
     height_ = p.GetDouble("height", -lowest, 0.05, 3.0, "m");
     // Where the COM sits relative to the torso at the nominal stance (B = I here): the static
     // walk keeps the COM, not the torso origin, inside the support triangle.
+    RobotData data = model.MakeData();
+    model.UpdateKinematics(Eigen::Isometry3d::Identity(), model.NominalJointPositions(), &data);
     com_offset_ = model.CenterOfMass(data);
     // Static-walk order: LH, LF, RH, RF (each hind leg before the front leg of its side).
     for (int i = 0; i < 4; ++i) {
