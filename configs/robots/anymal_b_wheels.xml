@@ -17,6 +17,16 @@
     <param name="mu_push" value="0.6"/>
   </skate>
   <estimator class="skate::EkfEstimator"/>
-  <planner class="skate::SkatingPlanner"/>
-  <controller class="skate::VmcController"/>
+  <planner class="skate::SkatingPlanner">
+    <!-- Tuned for the lowest cost of transport that still passes every criterion on seeds 1-5
+         with friction ±10 %: a lower swing, the torso 1.5 cm ahead of the skates' centre. -->
+    <param name="swing_height" value="0.04"/>
+    <param name="com_forward" value="0.015"/>
+  </planner>
+  <controller class="skate::VmcController">
+    <!-- More vertical and roll/pitch damping than the defaults: the torso's bounce during the
+         glide was half of the legs' positive work (COT 0.210 -> 0.186). -->
+    <param name="kd_force" value="150 150 450"/>
+    <param name="kd_torque" value="80 100 30"/>
+  </controller>
 </skate_robot>

@@ -34,6 +34,7 @@ struct Options {
   std::optional<int> domain;
   std::optional<double> duration;
   std::optional<std::uint64_t> seed;
+  double initial_yaw_deg{0.0};  // the torso's heading at t = 0 (about the world's z)
   bool realtime{false};
   bool no_imu_noise{false};
   bool ground_truth_in_sensors{false};
@@ -82,7 +83,9 @@ int Run(const Options& o) {
   so.imu.enabled = !o.no_imu_noise;
   so.sensor_ground_truth = o.ground_truth_in_sensors;
   Simulator sim(SimRobotDescription::FromConfig(config, robot.skate->Geometry()), world, so);
-  sim.SetInitialState(sim.NominalStance(0.0));
+  InitialState initial = sim.NominalStance(0.0);
+  initial.q_IB = Eigen::AngleAxisd(o.initial_yaw_deg * M_PI / 180.0, Eigen::Vector3d::UnitZ());
+  sim.SetInitialState(initial);
   const double duration = o.duration ? *o.duration : (scenario ? scenario->duration : 10.0);
   const int substeps = config.physics_steps_per_control();
   if (substeps > transport::kMaxSubsteps) {
@@ -182,13 +185,14 @@ int Run(const Options& o) {
       std::fprintf(
           f,
           "{\"steps\": %lld, \"physics_steps\": %lld, \"sim_time\": %.6f, \"wall_time\": %.3f, "
-          "\"real_time_factor\": %.3f, \"total_mass\": %.6f, \"seed\": %llu, "
+          "\"real_time_factor\": %.3f, \"total_mass\": %.6f, \"seed\": %llu, \"initial_yaw_deg\": "
+          "%.3f, "
           "\"max_coordinate_velocity\": %.6f, \"velocity_clamp_never_bound\": %s, "
           "\"non_finite_commands\": %lld, \"resends\": %llu, \"host_lost\": %s, "
           "\"ground_truth_readers\": %d}\n",
           static_cast<long long>(k), static_cast<long long>(sim.step()), sim.time(), wall,
           sim.time() / std::max(wall, 1e-9), sim.total_mass(),
-          static_cast<unsigned long long>(so.seed), vm.max_abs_seen,
+          static_cast<unsigned long long>(so.seed), o.initial_yaw_deg, vm.max_abs_seen,
           vm.NeverBound() ? "true" : "false", static_cast<long long>(sim.non_finite_commands()),
           static_cast<unsigned long long>(lockstep.resends()), exit_code == 3 ? "true" : "false",
           truth_writer.MatchedReaders());
@@ -214,6 +218,8 @@ int main(int argc, char** argv) {
   app.add_option("--world", o.world, "World XML (default: the scenario's, else flat)");
   app.add_option("--duration", o.duration, "Simulated seconds");
   app.add_option("--seed", o.seed, "Seed of the sensor noise");
+  app.add_option("--initial-yaw", o.initial_yaw_deg, "The torso's heading at t = 0, degrees")
+      ->check(CLI::Range(-180.0, 180.0));
   app.add_option("--domain", o.domain, "DDS domain (overrides SKATE_DDS_DOMAIN and the config)")
       ->check(CLI::Range(0, skate::transport::kMaxDomainId));
   app.add_option("--report", o.report, "Folder for ground_truth.csv and sim_summary.json");

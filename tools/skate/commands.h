@@ -13,9 +13,10 @@ int RunPlugins(bool verbose);
 
 struct RunOptions {
   std::string scenario;
-  std::string report;  // default report/<scenario name>
-  int domain{-1};      // default: 100 + pid % 100
-  long long seed{-1};  // default: the scenario's
+  std::string report;           // default report/<scenario name>
+  int domain{-1};               // default: 100 + pid % 100
+  long long seed{-1};           // default: the scenario's
+  double initial_yaw_deg{0.0};  // the torso's heading at t = 0
   bool quiet{false};
 };
 // Runs a scenario through skate-sim and skate-host over DDS and checks its criteria.
@@ -26,7 +27,7 @@ struct RegressOptions {
   std::string report{"report/regress"};  // report folder
   int trials{5};                         // per Table I gait
   int jobs{2};                           // runs at a time
-  bool vary_friction{true};              // trials 2.. scale the world's friction (±10 %)
+  bool vary_conditions{true};            // trials 2.. vary friction (±10 %) and yaw (±2°)
   bool check{false};                     // exit 1 when a band, ratio, cell or plot fails
   std::vector<std::string> only;         // scenario names (default: all)
   // Band or ratio checks (names as in cot_bands.csv) known to fail, each an open issue: they

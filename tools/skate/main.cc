@@ -29,6 +29,9 @@ int main(int argc, char** argv) {
   run->add_option("--domain", run_options.domain, "DDS domain (default 100 + pid % 100)")
       ->check(CLI::Range(0, 232));
   run->add_option("--seed", run_options.seed, "Override the scenario's seed");
+  run->add_option("--initial-yaw", run_options.initial_yaw_deg,
+                  "The torso's heading at t = 0, degrees (default 0)")
+      ->check(CLI::Range(-180.0, 180.0));
   run->add_flag("-q,--quiet", run_options.quiet, "Only the JSON summary");
 
   skate::tools::RegressOptions regress_options;
@@ -43,9 +46,10 @@ int main(int argc, char** argv) {
   regress->add_option("-j,--jobs", regress_options.jobs, "Runs at a time (default 2)")
       ->check(CLI::Range(1, 14));
   regress->add_option("--only", regress_options.only, "Only these scenarios (names)");
-  bool fixed_friction = false;
-  regress->add_flag("--fixed-friction", fixed_friction,
-                    "Keep the world's friction in every trial (default: ±10 %)");
+  bool fixed_conditions = false;
+  regress->add_flag("--fixed-conditions", fixed_conditions,
+                    "Keep the world's friction and the initial heading in every trial (default: "
+                    "friction ±10 %, heading ±2°)");
   regress->add_flag("--check", regress_options.check,
                     "Exit 1 unless the COT bands and ratios hold, every Table I cell has a spread "
                     "and every plot is a PNG");
@@ -54,7 +58,7 @@ int main(int argc, char** argv) {
                       "fail; repeatable");
 
   CLI11_PARSE(app, argc, argv);
-  regress_options.vary_friction = !fixed_friction;
+  regress_options.vary_conditions = !fixed_conditions;
   if (regress->parsed()) return skate::tools::RunRegress(regress_options);
   if (run->parsed()) return skate::tools::RunScenario(run_options);
   if (check->parsed()) return skate::tools::RunCheck(config);

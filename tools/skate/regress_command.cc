@@ -45,6 +45,13 @@ double FrictionScale(int trial) {
   return kScales[(trial - 1) % 5];
 }
 
+// The initial heading of trial k, degrees: as written first, then ±2° and ±1°, interleaved
+// with the friction so no two trials share both.
+double InitialYaw(int trial) {
+  static const double kYaws[] = {0.0, 2.0, -1.0, -2.0, 1.0};
+  return kYaws[(trial - 1) % 5];
+}
+
 // Writes a copy of `scenario` into `dir` whose world is a copy of the scenario's world with
 // every friction coefficient scaled. Paths become absolute. Returns the new scenario file, or
 // the original when the world refers to other files (height maps) or the scale is 1.
@@ -99,6 +106,8 @@ pid_t SpawnRun(const std::string& self, const Job& job, int domain) {
                                    "--quiet",
                                    "--seed",
                                    std::to_string(job.run.seed),
+                                   "--initial-yaw",
+                                   std::to_string(job.run.initial_yaw_deg),
                                    "--domain",
                                    std::to_string(domain),
                                    "--report",
@@ -190,7 +199,8 @@ int RunRegress(const RegressOptions& o) {
         job.run.seed = static_cast<long long>(scenario.seed) + (t - 1);
         job.run.report = o.report + "/runs/" + scenario.name + "_trial" + std::to_string(t);
         fs::create_directories(job.run.report);
-        job.run.friction_scale = gait && o.vary_friction ? FrictionScale(t) : 1.0;
+        job.run.friction_scale = gait && o.vary_conditions ? FrictionScale(t) : 1.0;
+        job.run.initial_yaw_deg = gait && o.vary_conditions ? InitialYaw(t) : 0.0;
         job.scenario_file =
             VariedScenario(scenario, job.run.friction_scale, job.run.report, &job.run.note);
         if (job.scenario_file == scenario.file) job.run.friction_scale = 1.0;
@@ -247,9 +257,10 @@ int RunRegress(const RegressOptions& o) {
       job.run.wall =
           std::chrono::duration<double>(std::chrono::steady_clock::now() - job.start).count();
       ReadSummary(&job.run);
-      std::fprintf(stderr, "[%2zu/%zu] %-26s trial %d seed %lld%s%s: %s (%.1f s wall)%s%s\n",
+      std::fprintf(stderr,
+                   "[%2zu/%zu] %-26s trial %d seed %lld yaw %+.0f°%s%s: %s (%.1f s wall)%s%s\n",
                    done.size() + 1, total, job.run.scenario.c_str(), job.run.trial, job.run.seed,
-                   job.run.note.empty() ? "" : ", ", job.run.note.c_str(),
+                   job.run.initial_yaw_deg, job.run.note.empty() ? "" : ", ", job.run.note.c_str(),
                    !job.run.have_summary ? "NO SUMMARY"
                    : job.run.pass        ? "pass"
                                          : "FAIL",

@@ -227,7 +227,8 @@ std::vector<std::string> WriteRegressReport(const RegressOptions& o,
   // Every run.
   {
     std::ofstream csv(dir + "/runs.csv");
-    csv << "scenario,gait,trial,seed,friction_scale,pass,exit_code,mean_positive_power,"
+    csv << "scenario,gait,trial,seed,friction_scale,initial_yaw_deg,pass,exit_code,mean_positive_"
+           "power,"
            "average_speed,cot,fell,wall_s,report,failed\n";
     for (const RegressRun& r : runs) {
       auto value = [&](const char* k) {
@@ -235,10 +236,10 @@ std::vector<std::string> WriteRegressReport(const RegressOptions& o,
         return it == r.values.end() ? std::nan("") : it->second;
       };
       csv << r.scenario << "," << r.gait << "," << r.trial << "," << r.seed << ","
-          << r.friction_scale << "," << (r.pass ? 1 : 0) << "," << r.exit_code << ","
-          << value("mean_positive_power") << "," << value("average_speed") << "," << value("cot")
-          << "," << value("fell") << "," << r.wall << "," << r.report << ",\"" << r.failed
-          << "\"\n";
+          << r.friction_scale << "," << r.initial_yaw_deg << "," << (r.pass ? 1 : 0) << ","
+          << r.exit_code << "," << value("mean_positive_power") << "," << value("average_speed")
+          << "," << value("cot") << "," << value("fell") << "," << r.wall << "," << r.report
+          << ",\"" << r.failed << "\"\n";
     }
   }
 
@@ -280,11 +281,12 @@ std::vector<std::string> WriteRegressReport(const RegressOptions& o,
   const std::string variation =
       "Trial k uses seed (scenario seed + k - 1): the simulator's IMU noise (white noise, biases, "
       "per-run attitude offset) differs per trial" +
-      std::string(o.vary_friction
+      std::string(o.vary_conditions
                       ? "; trials 2..5 also scale the ground friction by 0.90, 1.10, 0.95, 1.05 "
+                        "and start the robot turned by +2°, -1°, -2°, +1° about the vertical "
                         "(trial 1 is the scenario as written)"
                       : "") +
-      ". The initial yaw is not varied: skate-sim has no initial-pose option yet.";
+      ".";
 
   {
     std::ofstream csv(dir + "/table1.csv");

@@ -33,6 +33,7 @@ struct RegressRun {
   int trial{1};
   long long seed{1};
   double friction_scale{1.0};
+  double initial_yaw_deg{0.0};
   int exit_code{0};
   double wall{0.0};
   bool have_summary{false}, pass{false};

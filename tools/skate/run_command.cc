@@ -131,6 +131,10 @@ int RunScenario(const RunOptions& o) {
     sim_args.push_back("--seed");
     sim_args.push_back(std::to_string(o.seed));
   }
+  if (o.initial_yaw_deg != 0.0) {
+    sim_args.push_back("--initial-yaw");
+    sim_args.push_back(std::to_string(o.initial_yaw_deg));
+  }
   if (o.quiet) sim_args.push_back("--quiet");
   std::vector<std::string> host_args = {bin + "/skate-host",
                                         scenario.robot_config,
