@@ -22,6 +22,12 @@
          with friction ±10 %: a lower swing, the torso 1.5 cm ahead of the skates' centre. -->
     <param name="swing_height" value="0.04"/>
     <param name="com_forward" value="0.015"/>
+    <!-- The stepping turn (standing with a yaw rate): 0.3 rad per cycle of rotate + four
+         shift-and-step pairs, ≈ 3.8 s. -->
+    <param name="turn_step_angle" value="0.3"/>
+    <param name="turn_rotate_duration" value="0.6"/>
+    <param name="turn_shift_duration" value="0.35"/>
+    <param name="turn_step_duration" value="0.35"/>
   </planner>
   <controller class="skate::VmcController">
     <!-- More vertical and roll/pitch damping than the defaults: the torso's bounce during the

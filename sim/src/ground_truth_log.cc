@@ -35,7 +35,7 @@ std::string GroundTruthLog::Header(const RobotModel& model) {
       h += "," + leg.name + "_" + what;
     }
   }
-  h += ",positive_work\n";
+  h += ",positive_work,terrain_z,terrain_nx,terrain_ny,terrain_nz\n";
   return h;
 }
 
@@ -64,6 +64,8 @@ void GroundTruthLog::AppendRow(const GroundTruth& gt, std::string* out) {
     Append(claw, out);
   }
   Append(gt.positive_work, out);
+  Append(gt.terrain_z, out);
+  Append3(gt.n_terrain_I, out);
   out->push_back('\n');
 }
 

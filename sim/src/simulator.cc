@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 
 #include "robot_builder.h"
@@ -223,11 +224,28 @@ double Simulator::StandingBaseHeight(const Eigen::VectorXd& q) const {
   return any ? -lowest : 0.0;
 }
 
-InitialState Simulator::NominalStance(double clearance) const {
+InitialState Simulator::NominalStance(double clearance, const Eigen::Vector2d& xy) const {
   InitialState s;
   s.q = model_->NominalJointPositions();
-  s.p_IB_I = Eigen::Vector3d(0.0, 0.0, StandingBaseHeight(s.q) + clearance);
+  double ground = 0.0;
+  Eigen::Vector3d n_I;
+  if (!TerrainBelow(xy, &ground, &n_I)) ground = 0.0;
+  s.p_IB_I = Eigen::Vector3d(xy.x(), xy.y(), ground + StandingBaseHeight(s.q) + clearance);
   return s;
+}
+
+bool Simulator::TerrainBelow(const Eigen::Vector2d& xy, double* z, Eigen::Vector3d* n_I) const {
+  const btVector3 from(btScalar(xy.x()), btScalar(xy.y()), btScalar(1e3));
+  const btVector3 to(btScalar(xy.x()), btScalar(xy.y()), btScalar(-1e3));
+  btCollisionWorld::ClosestRayResultCallback ray(from, to);
+  // Static terrain only: the robot's colliders are in the default group.
+  ray.m_collisionFilterGroup = btBroadphaseProxy::DefaultFilter;
+  ray.m_collisionFilterMask = btBroadphaseProxy::StaticFilter;
+  impl_->world.rayTest(from, to, ray);
+  if (!ray.hasHit()) return false;
+  *z = ray.m_hitPointWorld.z();
+  *n_I = ToEigen(ray.m_hitNormalWorld).normalized();
+  return true;
 }
 
 void Simulator::SetInitialState(const InitialState& state) {
@@ -467,6 +485,10 @@ void Simulator::UpdateGroundTruth() {
   }
   gt.p_ICom_I = mp / mass;
   gt.L_I = L;
+  if (!TerrainBelow(gt.p_IB_I.head<2>(), &gt.terrain_z, &gt.n_terrain_I)) {
+    gt.terrain_z = std::numeric_limits<double>::quiet_NaN();
+    gt.n_terrain_I = Eigen::Vector3d::UnitZ();
+  }
 }
 
 Eigen::Isometry3d Simulator::PrimitivePose(int leg, int primitive) const {

@@ -35,12 +35,12 @@ PlaneTerrain MakeIncline(double angle, double heading, double height, double fri
 }
 
 BoxTerrain MakeRamp(double angle, double heading, double length, double width, double thickness,
-                    const Eigen::Vector2d& foot_xy, double friction) {
+                    const Eigen::Vector2d& foot_xy, double friction, double foot_height) {
   BoxTerrain b;
   const Eigen::Matrix3d R_IR = (Eigen::AngleAxisd(heading, Eigen::Vector3d::UnitZ()) *
                                 Eigen::AngleAxisd(-angle, Eigen::Vector3d::UnitY()))
                                    .toRotationMatrix();
-  const Eigen::Vector3d p_IFoot_I(foot_xy.x(), foot_xy.y(), 0.0);
+  const Eigen::Vector3d p_IFoot_I(foot_xy.x(), foot_xy.y(), foot_height);
   // The top face's lower edge is the foot; the slab hangs below its top face.
   const Eigen::Vector3d p_ITop_I = p_IFoot_I + 0.5 * length * R_IR.col(0);
   b.X_IR.linear() = R_IR;
@@ -209,16 +209,17 @@ WorldDescription ParseWorldElement(const std::string& file, const tinyxml2::XMLE
       p.line = e->GetLineNum();
       w.planes.push_back(p);
     } else if (name == "ramp") {
-      xml::CheckAttributes(
-          file, *e,
-          {"angle_deg", "length", "width", "thickness", "foot", "heading_deg", "friction"});
+      xml::CheckAttributes(file, *e,
+                           {"angle_deg", "length", "width", "thickness", "foot", "foot_height",
+                            "heading_deg", "friction"});
       const std::vector<double> foot = Numbers(file, *e, "foot", 2);
       BoxTerrain b = MakeRamp(xml::RequiredDouble(file, *e, "angle_deg", 0.0, 80.0) * kDeg,
                               xml::OptionalDouble(file, *e, "heading_deg", 0.0, -360, 360) * kDeg,
                               xml::RequiredDouble(file, *e, "length", 1e-3, 1e4),
                               xml::RequiredDouble(file, *e, "width", 1e-3, 1e4),
                               xml::OptionalDouble(file, *e, "thickness", 0.2, 1e-3, 100.0),
-                              Eigen::Vector2d(foot[0], foot[1]), Friction(file, *e));
+                              Eigen::Vector2d(foot[0], foot[1]), Friction(file, *e),
+                              xml::OptionalDouble(file, *e, "foot_height", 0.0, -1e4, 1e4));
       b.line = e->GetLineNum();
       w.boxes.push_back(b);
     } else if (name == "heightfield") {

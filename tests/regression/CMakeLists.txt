@@ -18,15 +18,12 @@ set_tests_properties(regression.determinism PROPERTIES LABELS regression TIMEOUT
                      RESOURCE_LOCK skate_regression_dds)
 
 # `skate regress`: every scenario, the Table I gaits five times each (seeds vary the IMU noise,
-# trials 2..5 the ground friction by ±10 %), two runs at a time; --check asserts the COT bands
+# trials 2..5 the ground friction by ±10 % and the initial heading by ±2°), two runs at a time; --check asserts the COT bands
 # and ratios of configs/reference/cot_bands.csv, every Table I cell filled with std > 0 and
 # every figure a non-empty PNG (gnuplot). Serial: it already keeps two cores busy.
 # gnuplot (gnuplot-nox, installed by scripts/install-deps.sh) draws the figures.
 find_program(SKATE_GNUPLOT gnuplot REQUIRED)
-# ratio_skating_trot is an open gap (issue 6): skating COT 0.21 against the trot's 0.57 gives
-# 0.37, above the 0.35 asked for (paper: 0.20). It is reported, and must still fail.
 add_test(NAME regression.regress
          COMMAND skate regress --configs ${PROJECT_SOURCE_DIR}/configs
-                 --report ${PROJECT_BINARY_DIR}/report/regress --check
-                 --known-gap ratio_skating_trot)
+                 --report ${PROJECT_BINARY_DIR}/report/regress --check)
 set_tests_properties(regression.regress PROPERTIES LABELS regression TIMEOUT 900 RUN_SERIAL TRUE)

@@ -15,5 +15,6 @@ add_dependencies(no_allocation_test skate_skates skate_estimators skate_planners
                  skate_ekf skate_skating_planner skate_vmc)
 add_subdirectory(dds)
 skate_add_test(scenario_criteria_test LABEL unit SOURCES scenario_criteria_test.cc)
+skate_add_test(step_turn_test LABEL unit SOURCES step_turn_test.cc)
 skate_add_test(ekf_test LABEL unit SOURCES ekf_test.cc
                ${PROJECT_SOURCE_DIR}/plugins/estimators/ekf/leg_odometry_ekf.cc)

@@ -1,6 +1,7 @@
 // Every shipped scenario loads, and none is looser than the checked-in criteria table
 // (configs/pass_criteria.csv): each criterion of the table that applies to the scenario's kind
-// (skating on wheels/blades, or all) must be present with a value at least as strict.
+// (skating on wheels/blades, walking, turning, or all) must be present with a value at least as
+// strict.
 
 #include <gtest/gtest.h>
 
@@ -46,7 +47,8 @@ TEST(ScenarioCriteria, TableIsWellFormed) {
   for (const TableRow& r : table) {
     EXPECT_TRUE(r.criterion.rfind("min_", 0) == 0 || r.criterion.rfind("max_", 0) == 0)
         << r.criterion;
-    EXPECT_TRUE(r.applies_to == "all" || r.applies_to == "skating" || r.applies_to == "walking")
+    EXPECT_TRUE(r.applies_to == "all" || r.applies_to == "skating" || r.applies_to == "walking" ||
+                r.applies_to == "turning")
         << r.criterion;
   }
 }
@@ -59,7 +61,11 @@ TEST(ScenarioCriteria, NoScenarioIsLooserThanTheTable) {
     ++scenarios;
     const ScenarioConfig s = LoadScenario(entry.path().string());
     const RobotConfig robot = LoadRobotConfig(s.robot_config);
-    const std::string kind = robot.skate.class_name == "skate::PointFoot" ? "walking" : "skating";
+    // Turning scenarios (named *turn*) stand while they turn: the turning rows instead of the
+    // straight-skating ones.
+    const std::string kind = s.name.find("turn") != std::string::npos       ? "turning"
+                             : robot.skate.class_name == "skate::PointFoot" ? "walking"
+                                                                            : "skating";
     for (const TableRow& row : table) {
       if (row.applies_to != "all" && row.applies_to != kind) continue;
       const Criterion* found = nullptr;

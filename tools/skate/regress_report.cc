@@ -371,6 +371,32 @@ std::vector<std::string> WriteRegressReport(const RegressOptions& o,
       plots.push_back(png);
     }
   }
+  // Fig. 6: heading desired vs measured in every turning scenario.
+  for (const RegressRun& run : runs) {
+    if (run.scenario.find("turn") == std::string::npos || run.trial != 1) continue;
+    const std::string derived = fs::absolute(run.report + "/derived.csv").string();
+    if (!fs::exists(derived)) {
+      check(false, run.scenario + ": derived.csv for the yaw plot");
+      continue;
+    }
+    const int yaw_col = 12 + 4 * static_cast<int>(LegsOf(derived).size()) + 1;
+    const std::string name = "fig6_yaw_" + run.scenario;
+    const std::string png = fs::absolute(dir + "/plots/" + name + ".png").string();
+    std::ostringstream s;
+    s << kTerminal << "set output '" << png << "'\n"
+      << "set datafile separator ','\nset key top left\nset grid\n"
+      << "set title '" << run.scenario
+      << ": heading change, desired (plan) and measured (truth)' noenhanced\n"
+      << "set xlabel 'time [s]'\nset ylabel 'heading change [rad]'\n"
+      << "plot '" << derived << "' every ::1 using 1:" << yaw_col
+      << " with lines lw 2 title 'desired', '" << derived << "' every ::1 using 1:" << yaw_col + 1
+      << " with lines title 'measured'\n";
+    const std::string script = dir + "/plots/" + name + ".gp";
+    std::ofstream(script) << s.str();
+    fs::remove(png);
+    RunGnuplot(script, log);
+    plots.push_back(png);
+  }
   {
     const std::string png = fs::absolute(dir + "/plots/path.png").string();
     std::ostringstream s;

@@ -34,6 +34,8 @@ void RollPitch(const Eigen::Matrix3d& R, double* roll, double* pitch) {
   *pitch = std::asin(std::clamp(-R(2, 0), -1.0, 1.0));
 }
 
+constexpr double kPi = 3.14159265358979323846;
+
 double Heading(const Eigen::Matrix3d& R) { return std::atan2(R(1, 0), R(0, 0)); }
 
 // Signed distance of `p` to the convex hull of `points` (positive inside), for 3 or more points.
@@ -93,15 +95,23 @@ RunMetrics ComputeRunMetrics(const RunInfo& info) {
             c_comx = gt.Column("com_x");
   const int legs = static_cast<int>(info.legs.size());
 
-  // Falls, from the truth at the physics rate.
-  const double z0 = gt.At(0, c_z);
+  // Falls, from the truth at the physics rate: height above and attitude against the terrain
+  // under the base (the simulator's probe), so a ramp or a bump is not a fall.
+  const int c_tz = gt.Column("terrain_z"), c_tn = gt.Column("terrain_nx");
+  auto terrain_z = [&](size_t r) {
+    const double z = gt.At(r, c_tz);
+    return std::isfinite(z) ? z : 0.0;
+  };
+  const double z0 = gt.At(0, c_z) - terrain_z(0);
   double max_height_dev = 0, max_roll_pitch = 0, max_other_contact = 0;
   for (size_t r = 0; r < n; ++r) {
     const Eigen::Matrix3d R = Quat(gt, r, c_q).toRotationMatrix();
+    const Eigen::Vector3d n_t(gt.At(r, c_tn), gt.At(r, c_tn + 1), gt.At(r, c_tn + 2));
+    const Eigen::Matrix3d R_IT = ControlFrameRotation(n_t, R);
     double roll, pitch;
-    RollPitch(R, &roll, &pitch);
+    RollPitch(R_IT.transpose() * R, &roll, &pitch);
     max_roll_pitch = std::max({max_roll_pitch, std::abs(roll), std::abs(pitch)});
-    max_height_dev = std::max(max_height_dev, std::abs(gt.At(r, c_z) - z0));
+    max_height_dev = std::max(max_height_dev, std::abs(gt.At(r, c_z) - terrain_z(r) - z0));
     Eigen::Vector3d other(gt.At(r, c_fc), gt.At(r, c_fc + 1), gt.At(r, c_fc + 2));
     for (const std::string& leg : info.legs) {
       const int c = gt.Column(leg + "_f_x");
@@ -143,7 +153,26 @@ RunMetrics ComputeRunMetrics(const RunInfo& info) {
   v["average_speed"] = t_window > 0 ? net_window / t_window : 0.0;
   v["cot"] = net_window > 0 ? work / (info.total_mass * 9.81 * net_window) : 1e9;
   v["cot_along_path"] = path_window > 0 ? work / (info.total_mass * 9.81 * path_window) : 1e9;
-  v["final_heading_change"] = Heading(Quat(gt, n - 1, c_q).toRotationMatrix()) - heading0;
+  // The heading, unwrapped (turns may exceed π).
+  std::vector<double> heading(n);
+  heading[0] = heading0;
+  for (size_t r = 1; r < n; ++r) {
+    const double d = Heading(Quat(gt, r, c_q).toRotationMatrix()) - heading[r - 1];
+    heading[r] = heading[r - 1] + std::remainder(d, 2.0 * kPi);
+  }
+  v["final_heading_change"] = heading[n - 1] - heading0;
+  // The stepping turn: from the first tick standing with a yaw rate to the end of the run.
+  {
+    const int p_mode = plan.Column("mode"), p_rate = plan.Column("yaw_rate");
+    v["step_turn_heading_change"] = 0.0;
+    for (size_t k = 0; k < plan.rows(); ++k) {
+      if (plan.At(k, p_mode) == 0.0 && std::abs(plan.At(k, p_rate)) > 1e-3) {
+        const size_t r = std::min(n - 1, k * static_cast<size_t>(substeps));
+        v["step_turn_heading_change"] = std::abs(heading[n - 1] - heading[r]);
+        break;
+      }
+    }
+  }
 
   // Skating: wheels, claws, COM shift before pushes.
   std::vector<int> phase_col(legs), glide_col(legs), claw_col(legs), wheel_col(legs);
@@ -226,8 +255,8 @@ RunMetrics ComputeRunMetrics(const RunInfo& info) {
   // Tracking (plan vs the estimate it was computed for) and estimator error (vs truth).
   const int e_x = est.Column("x"), e_q = est.Column("qw"), e_v = est.Column("vx"),
             e_n = est.Column("terrain_nx");
-  const int p_x = plan.Column("x_ref_C");
-  Rms lateral, height, roll_err, pitch_err, vlat_err, vvert_err;
+  const int p_x = plan.Column("x_ref_C"), p_q = plan.Column("qw_ref_CB");
+  Rms lateral, height, roll_err, pitch_err, vlat_err, vvert_err, yaw_err;
   for (size_t k = 1; k < est.rows() && k < plan.rows(); ++k) {
     const double t = est.At(k, 1);
     const size_t r = std::min(n - 1, k * static_cast<size_t>(substeps) - 1);
@@ -240,6 +269,11 @@ RunMetrics ComputeRunMetrics(const RunInfo& info) {
     if (t < info.window_start) continue;
     lateral.Add(plan.At(k, p_x + 1) - p_C.y());
     height.Add(plan.At(k, p_x + 2) - p_C.z());
+    // Heading: the plan's (in C, which the estimate places) against the true one.
+    const Eigen::Quaterniond q_CBd(plan.At(k, p_q), plan.At(k, p_q + 1), plan.At(k, p_q + 2),
+                                   plan.At(k, p_q + 3));
+    const double yaw_d = Heading(R_IC * q_CBd.normalized().toRotationMatrix());
+    yaw_err.Add(std::remainder(yaw_d - Heading(R_true), 2.0 * kPi));
     double re, pe, rt, pt;
     RollPitch(R_est, &re, &pe);
     RollPitch(R_true, &rt, &pt);
@@ -257,6 +291,7 @@ RunMetrics ComputeRunMetrics(const RunInfo& info) {
   }
   v["lateral_tracking_rms"] = lateral.value();
   v["height_tracking_rms"] = height.value();
+  v["yaw_tracking_rms"] = yaw_err.value();
   v["estimator_roll_pitch_rms"] = std::max(roll_err.value(), pitch_err.value());
   v["estimator_lateral_velocity_rms"] = vlat_err.value();
   v["estimator_vertical_velocity_rms"] = vvert_err.value();
@@ -291,7 +326,7 @@ RunMetrics ComputeRunMetrics(const RunInfo& info) {
         std::fprintf(out, ",phase_%s,foot_x_%s,foot_y_%s,fz_%s", leg.c_str(), leg.c_str(),
                      leg.c_str(), leg.c_str());
       }
-      std::fprintf(out, "\n");
+      std::fprintf(out, ",yaw_plan,yaw_true\n");
     }
     Eigen::VectorXd q(static_cast<Eigen::Index>(q_col.size()));
     std::vector<Eigen::Vector3d> feet;
@@ -353,7 +388,14 @@ RunMetrics ComputeRunMetrics(const RunInfo& info) {
         std::fprintf(out, ",%d,%.5f,%.5f,%.2f", phase_at(r, i), hb.dot(rel), lb.dot(rel),
                      gt.At(r, fz_col[i]));
       }
-      std::fprintf(out, "\n");
+      // The heading, desired (the plan, placed by the estimate) and true, unwrapped from the
+      // initial heading (Fig. 6).
+      const Eigen::Quaterniond q_CBd(plan.At(k, p_q), plan.At(k, p_q + 1), plan.At(k, p_q + 2),
+                                     plan.At(k, p_q + 3));
+      const double yaw_d = Heading(R_IC * q_CBd.normalized().toRotationMatrix());
+      std::fprintf(out, ",%.5f,%.5f\n",
+                   heading[r] + std::remainder(yaw_d - heading[r], 2.0 * kPi) - heading0,
+                   heading[r] - heading0);
     }
     if (out) std::fclose(out);
     v["com_support_margin"] = supported_rows ? min_margin : 0.0;

@@ -4,7 +4,8 @@
 // next support triangle before lift-off, constant height above the terrain; the push moves the
 // claw back along the glide over the push time; the swing returns the leg to nominal on a
 // quintic; speed from the operator command sets the push length; small turns by yawing the
-// torso while gliding.
+// torso while gliding, large ones (mode stand with a yaw rate) by stepping the skates around
+// (step_turn.h).
 
 #include <algorithm>
 #include <cmath>
@@ -20,6 +21,7 @@
 #include "skate/plugin/skate_model.h"
 #include "skate/robot_setup.h"
 #include "skating_gait.h"
+#include "step_turn.h"
 
 namespace skate::plugins::skating {
 
@@ -51,6 +53,9 @@ class SkatingPlanner final : public MotionPlanner {
     speed_gain_ = p.GetDouble("speed_gain", speed_gain_, 0.0, 10.0, "s");
     max_speed_ = p.GetDouble("max_speed", 1.0, 0.0, 5.0, "m/s");
     max_yaw_rate_ = p.GetDouble("max_yaw_rate", 0.3, 0.0, 3.0, "rad/s");
+    brake_margin_ = p.GetDouble("brake_margin", brake_margin_, 0.0, 5.0, "m/s");
+    brake_depth_ = p.GetDouble("brake_depth", brake_depth_, 0.0, 0.3, "m");
+    brake_ramp_ = p.GetDouble("brake_ramp", brake_ramp_, 0.05, 2.0, "s");
     // Legs by role: front = the two with the larger x in the nominal stance.
     const std::vector<Eigen::Vector3d> nominal = NominalContactPoints(model, *context.skate);
     double lowest = 0.0;
@@ -76,6 +81,17 @@ class SkatingPlanner final : public MotionPlanner {
     // small.
     com_forward_ = p.GetDouble("com_forward", com_forward_, -0.2, 0.2, "m");
     for (Eigen::Vector3d& p_BWi : nominal_p_BWi_) p_BWi.x() -= com_forward_;
+
+    StepTurnTiming turn;
+    turn.max_angle = p.GetDouble("turn_step_angle", turn.max_angle, 0.02, 0.6, "rad");
+    turn.rotate = p.GetDouble("turn_rotate_duration", turn.rotate, 0.1, 10.0, "s");
+    turn.shift = p.GetDouble("turn_shift_duration", turn.shift, 0.1, 10.0, "s");
+    turn.step = p.GetDouble("turn_step_duration", turn.step, 0.1, 10.0, "s");
+    turn.height = p.GetDouble("turn_step_height", turn.height, 0.0, 0.3, "m");
+    turn.shift_fraction = p.GetDouble("turn_shift_fraction", turn.shift_fraction, 0.0, 1.0);
+    // Diagonal order, as a static walk: each step leaves a triangle the next shift can reach.
+    const int step_order[4] = {front_[0], hind_[1], front_[1], hind_[0]};
+    step_turn_.Configure(turn, nominal_p_BWi_, step_order);
   }
 
   void Activate() override { initialized_ = false; }
@@ -97,7 +113,17 @@ class SkatingPlanner final : public MotionPlanner {
     // The path: a line through o_ along heading ψ_d, kept under the torso (no along-track
     // error: the push, not a virtual force, propels the robot).
     const Eigen::Vector3d p_IB_I = state.p_IB_I;
-    heading_ += yaw_rate * dt_;
+    // A yaw rate while standing turns by stepping; while skating it yaws the torso.
+    if (!step_turn_.active() && command.mode == SkateMode::kStand && gait_start_ < 0.0 &&
+        std::abs(yaw_rate) > kMinStepTurnRate && t - lateral_start_ >= lateral_.duration()) {
+      step_turn_.Start(t, yaw_rate);
+    }
+    double turn_rate = skating ? yaw_rate : 0.0;
+    if (step_turn_.active()) {
+      heading_ += step_turn_.Advance(t, &turn_rate);
+    } else {
+      heading_ += turn_rate * dt_;
+    }
     const Eigen::Vector3d h_I = HeadingOnTerrain(heading_, n_I);
     const Eigen::Vector3d l_I = n_I.cross(h_I);
     origin_I_ += h_I * h_I.dot(p_IB_I - origin_I_);
@@ -110,7 +136,8 @@ class SkatingPlanner final : public MotionPlanner {
       lateral_ = QuinticSegment(y_now_, {0.0, 0.0, 0.0}, 1.0);
       lateral_start_ = t;
     }
-    if (skating && gait_start_ < 0.0) {
+    if (skating && gait_start_ < 0.0 && !step_turn_.active() && !braking_ &&
+        t - brake_release_ >= brake_ramp_) {
       gait_start_ = t;
       gait_y0_ = y_now_.x;
     }
@@ -122,8 +149,28 @@ class SkatingPlanner final : public MotionPlanner {
       g.segment_duration = 1.0;
       g.half_cycle_index = -2;  // standing
     }
-    const bool new_segment =
+    bool new_segment =
         g.segment != current_.segment || g.half_cycle_index != current_.half_cycle_index;
+    // Downhill, faster than asked: instead of the next push, both pushers drag their claws
+    // (the only brake a skate has) until the speed is back within half the margin.
+    // Only when every pusher is at its nominal place: a push starting, or a glide.
+    if (skating && !braking_ && brake_margin_ > 0.0 && v_along > v_cmd + brake_margin_ &&
+        ((new_segment && g.segment == GaitSegment::kPush) || g.segment == GaitSegment::kGlide)) {
+      braking_ = true;
+      brake_start_ = t;
+      gait_start_ = -1.0;
+      lateral_ = QuinticSegment(y_now_, {0.0, 0.0, 0.0}, brake_ramp_);
+      lateral_start_ = t;
+      g = GaitPoint{};
+      g.segment = GaitSegment::kGlide;
+      g.segment_duration = 1.0;
+      g.half_cycle_index = -2;
+    }
+    if (braking_ && (v_along < v_cmd + 0.5 * brake_margin_ || !skating)) {
+      braking_ = false;
+      brake_release_ = t;
+    }
+    new_segment = g.segment != current_.segment || g.half_cycle_index != current_.half_cycle_index;
     if (new_segment) BeginSegment(g, v_cmd, v_along, backward, t);
     current_ = g;
     const double ts = t - segment_start_;
@@ -143,7 +190,7 @@ class SkatingPlanner final : public MotionPlanner {
     R_IBd.col(1) = l_I;
     R_IBd.col(2) = n_I;
     plan->q_CB = Eigen::Quaterniond(R_CI * R_IBd);
-    plan->w_IB_C = R_CI * (yaw_rate * n_I);
+    plan->w_IB_C = R_CI * (turn_rate * n_I);
 
     // Legs: nominal glide for all, then the pushing/swinging one.
     for (int i = 0; i < 4; ++i) {
@@ -153,6 +200,36 @@ class SkatingPlanner final : public MotionPlanner {
       leg.p_BWi_C = nominal_p_BWi_[i];
       leg.p_BWi_C.y() -= y.x;  // the feet stay put while the torso leans
       leg.v_BWi_C.setZero();
+    }
+    if (step_turn_.active()) {
+      // The torso shifts sideways over its skates (they cannot slide sideways); along the glide
+      // the skates roll under it.
+      const Eigen::Vector2d& d = step_turn_.delta();
+      plan->p_IB_C += R_CI * (d.y() * l_I);
+      plan->v_IB_C += R_CI * (step_turn_.delta_velocity().y() * l_I);
+      for (int i = 0; i < 4; ++i) {
+        LegReference& leg = plan->legs[i];
+        step_turn_.Foot(i, turn_rate, &leg.p_BWi_C, &leg.v_BWi_C);
+        leg.p_BWi_C.y() -= y.x;
+        if (step_turn_.stepping_leg() == i) {
+          leg.phase = LegPhase::kSwing;
+          leg.phase_progress = step_turn_.progress();
+        }
+      }
+    }
+    if (braking_ || t - brake_release_ < brake_ramp_) {
+      // The pushers' claws down (their feet back along the glide) and held.
+      const SplinePoint b = braking_ ? QuinticSegment({0.0, 0.0, 0.0}, {1.0, 0.0, 0.0}, brake_ramp_)
+                                           .Evaluate(t - brake_start_)
+                                     : QuinticSegment({1.0, 0.0, 0.0}, {0.0, 0.0, 0.0}, brake_ramp_)
+                                           .Evaluate(t - brake_release_);
+      const double direction = backward ? 1.0 : -1.0;
+      for (const int i : backward ? front_ : hind_) {
+        LegReference& leg = plan->legs[i];
+        leg.phase = braking_ ? LegPhase::kPush : LegPhase::kStance;
+        leg.p_BWi_C.x() = nominal_p_BWi_[i].x() + direction * brake_depth_ * b.x;
+        leg.v_BWi_C.x() = direction * brake_depth_ * b.v;
+      }
     }
     if (active_leg_ >= 0) {
       LegReference& leg = plan->legs[active_leg_];
@@ -194,6 +271,9 @@ class SkatingPlanner final : public MotionPlanner {
     gait_start_ = -1.0;
     segment_start_ = state.time;
     active_leg_ = -1;
+    step_turn_.Reset();
+    braking_ = false;
+    brake_start_ = brake_release_ = -1e9;
     initialized_ = true;
   }
 
@@ -254,11 +334,17 @@ class SkatingPlanner final : public MotionPlanner {
     }
   }
 
+  static constexpr double kMinStepTurnRate = 1e-3;  // rad/s
+
   GaitTiming timing_;
+  StepTurn step_turn_;
   double dt_{0.0025};
   double lean_{0.03}, lean_crossing_{0.3}, swing_height_{0.06}, com_forward_{0.0};
   double push_extra_nominal_{0.0}, push_length_max_{0.16}, speed_gain_{0.3};
   double max_speed_{1.0}, max_yaw_rate_{0.3};
+  double brake_margin_{0.15}, brake_depth_{0.08}, brake_ramp_{0.3};
+  bool braking_{false};
+  double brake_start_{-1e9}, brake_release_{-1e9};
   double height_{0.5};
   Eigen::Vector3d nominal_p_BWi_[4];
   int front_[2] = {0, 1};

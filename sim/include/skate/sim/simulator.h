@@ -142,6 +142,10 @@ struct GroundTruth {
   Eigen::Vector3d f_contact_I{Eigen::Vector3d::Zero()};
   // Σ max(τ q̇, 0) dt over all joints and steps so far (cost of transport numerator), J.
   double positive_work{0.0};
+  // The terrain straight below the base origin: its height (NaN when none) and normal. Lets a
+  // report measure height and attitude against the ground on ramps and rough terrain.
+  double terrain_z{0.0};
+  Eigen::Vector3d n_terrain_I{Eigen::Vector3d::UnitZ()};
 };
 
 // Bullet's generalized-velocity clamp (max coordinate velocity) must never act.
@@ -175,7 +179,11 @@ class Simulator {
   // The base height at which the lowest skate point of the stance q touches z = 0 on a
   // horizontal robot (for placing it at t = 0).
   double StandingBaseHeight(const Eigen::VectorXd& q) const;
-  InitialState NominalStance(double clearance = 0.0) const;
+  // The nominal stance at (x, y), standing on the terrain there (clearance m above it).
+  InitialState NominalStance(double clearance = 0.0, const Eigen::Vector2d& xy = {0.0, 0.0}) const;
+  // The highest terrain surface below (x, y) (a vertical ray against the static world only):
+  // false when there is none; else its height and normal.
+  bool TerrainBelow(const Eigen::Vector2d& xy, double* z, Eigen::Vector3d* n_I) const;
 
   // Only before the first Step(); throws std::logic_error afterwards.
   void SetInitialState(const InitialState& state);

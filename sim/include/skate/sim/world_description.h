@@ -11,9 +11,10 @@
 //     <incline angle_deg="10" heading_deg="0" height="0" friction="0.8"/>
 //         infinite plane through (0, 0, height) rising along the heading
 //     <ramp angle_deg="10" length="2" width="3" thickness="0.2" foot="1 0"
-//           heading_deg="0" friction="0.8"/>
-//         finite slab whose lower edge (the foot, on z = 0) runs out onto the flat; it rises
-//         along the heading. Use it together with <ground>.
+//           foot_height="0" heading_deg="0" friction="0.8"/>
+//         finite slab whose lower edge (the foot, at z = foot_height) runs out onto the flat;
+//         it rises along the heading. Use it together with <ground>. angle_deg 0 with a
+//         foot_height makes a raised platform.
 //     <heightfield origin="-2 -2" spacing="0.1 0.1" columns="41" rows="41"
 //                  heights="..." | file="bumps.txt" friction="0.8"/>
 //         heights row by row (rows along y, columns along x), z of each grid point
@@ -106,10 +107,10 @@ WorldDescription ParseWorld(const std::string& xml, const std::string& file_name
 // The plane of an incline of `angle` rad rising along `heading` rad (about z), through
 // (0, 0, height): n = R_z(heading) (-sin θ, 0, cos θ).
 PlaneTerrain MakeIncline(double angle, double heading, double height, double friction);
-// A finite ramp of `angle` rad whose foot edge (centre p_IFoot_I on z = 0) runs out onto the
-// flat and which rises along `heading` over `length` m (along the slope).
+// A finite ramp of `angle` rad whose foot edge (centre (foot_xy, foot_height) in I) runs out
+// onto the flat and which rises along `heading` over `length` m (along the slope).
 BoxTerrain MakeRamp(double angle, double heading, double length, double width, double thickness,
-                    const Eigen::Vector2d& foot_xy, double friction);
+                    const Eigen::Vector2d& foot_xy, double friction, double foot_height = 0.0);
 
 // The 2.5D heightfield of an OctoMap: one sample per voxel column at the finest resolution,
 // height = top of its highest occupied voxel, `floor` where a column has none (NaN: the bottom
