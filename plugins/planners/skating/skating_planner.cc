@@ -82,6 +82,9 @@ class SkatingPlanner final : public MotionPlanner {
     com_forward_ = p.GetDouble("com_forward", com_forward_, -0.2, 0.2, "m");
     for (Eigen::Vector3d& p_BWi : nominal_p_BWi_) p_BWi.x() -= com_forward_;
 
+    front_x_ = 0.5 * (nominal_p_BWi_[front_[0]].x() + nominal_p_BWi_[front_[1]].x());
+    hind_x_ = 0.5 * (nominal_p_BWi_[hind_[0]].x() + nominal_p_BWi_[hind_[1]].x());
+
     StepTurnTiming turn;
     turn.max_angle = p.GetDouble("turn_step_angle", turn.max_angle, 0.02, 0.6, "rad");
     turn.rotate = p.GetDouble("turn_rotate_duration", turn.rotate, 0.1, 10.0, "s");
@@ -128,6 +131,13 @@ class SkatingPlanner final : public MotionPlanner {
     const Eigen::Vector3d l_I = n_I.cross(h_I);
     origin_I_ += h_I * h_I.dot(p_IB_I - origin_I_);
     const double v_along = h_I.dot(state.v_IB_I) * (backward ? -1.0 : 1.0);
+    // Turning while gliding: a skate's yaw is the torso's and it cannot slide sideways, so the
+    // torso turns about the gliding pair's contacts, crabbing sideways at -x_G·ω; the pushers'
+    // skates, dragged across under the torso by the turn, are set down ahead of that drift.
+    const double x_glide = backward ? hind_x_ : front_x_;
+    const double v_crab = skating && !step_turn_.active() ? -x_glide * turn_rate : 0.0;
+    origin_I_ += l_I * (v_crab * dt_);
+    turn_rate_ = skating && !step_turn_.active() ? turn_rate : 0.0;
 
     // Gait schedule.
     if (!skating && gait_start_ >= 0.0 && current_.segment != GaitSegment::kSwing) {
@@ -183,7 +193,7 @@ class SkatingPlanner final : public MotionPlanner {
     p_ref_I += (height_ - state.terrain.Height(p_ref_I)) * n_I;
     plan->step = state.step;
     plan->p_IB_C = R_CI * p_ref_I;
-    plan->v_IB_C = R_CI * (h_I * h_I.dot(state.v_IB_I) + y.v * l_I);
+    plan->v_IB_C = R_CI * (h_I * h_I.dot(state.v_IB_I) + (y.v + v_crab) * l_I);
     plan->a_IB_C = R_CI * (y.a * l_I);
     Eigen::Matrix3d R_IBd;
     R_IBd.col(0) = h_I;
@@ -248,6 +258,9 @@ class SkatingPlanner final : public MotionPlanner {
         leg.v_BWi_C.x() = x.v;
         leg.p_BWi_C.z() = nominal_p_BWi_[active_leg_].z() + z.x;
         leg.v_BWi_C.z() = z.v;
+        const SplinePoint sy = swing_y_.Evaluate(ts);
+        leg.p_BWi_C.y() = sy.x - y.x;
+        leg.v_BWi_C.y() = sy.v;
       }
     }
     return UpdateStatus::Ok();
@@ -323,6 +336,16 @@ class SkatingPlanner final : public MotionPlanner {
         active_leg_ = pushers[g.pushing_side];
         swing_x_ = QuinticSegment(push_end_, {nominal_p_BWi_[active_leg_].x(), 0.0, 0.0},
                                   g.segment_duration);
+        {
+          // The turn drags a stance skate sideways in B at -(x_P - x_G)·ω; over its stance
+          // (two half-cycles less the swing) it should pass through nominal halfway.
+          const double x_g = backward ? hind_x_ : front_x_;
+          const double drift = -(nominal_p_BWi_[active_leg_].x() - x_g) * turn_rate_;
+          const double half_drift = 0.5 * drift * (2.0 * timing_.half_cycle() - g.segment_duration);
+          const double y0 = nominal_p_BWi_[active_leg_].y();
+          swing_y_ = QuinticSegment({y0 + half_drift, 0.0, 0.0}, {y0 - half_drift, 0.0, 0.0},
+                                    g.segment_duration);
+        }
         const double half = 0.5 * g.segment_duration;
         swing_up_ = QuinticSegment({0.0, 0.0, 0.0}, {swing_height_, 0.0, 0.0}, half);
         swing_down_ = QuinticSegment({swing_height_, 0.0, 0.0}, {0.0, 0.0, 0.0}, half);
@@ -359,7 +382,9 @@ class SkatingPlanner final : public MotionPlanner {
   SplinePoint y_now_;
   GaitPoint current_;
   int active_leg_{-1};
-  QuinticSegment lateral_, push_, swing_x_, swing_up_, swing_down_;
+  QuinticSegment lateral_, push_, swing_x_, swing_y_, swing_up_, swing_down_;
+  double front_x_{0.0}, hind_x_{0.0};  // mean x of each pair's nominal contacts in B, m
+  double turn_rate_{0.0};              // yaw rate of the gliding turn this tick, rad/s
   SplinePoint push_end_;
 };
 
