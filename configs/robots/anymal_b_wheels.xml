@@ -15,6 +15,9 @@
     <param name="rolling_resistance" value="0.015"/>
     <param name="mu_lateral" value="0.5"/>
     <param name="mu_push" value="0.6"/>
+    <!-- Claws at both ends: the hind legs push onto the toe claws skating forward, the front
+         legs onto the heel claws skating backward. -->
+    <param name="heel_claw_position" value="-0.07 0 -0.02"/>
   </skate>
   <estimator class="skate::EkfEstimator"/>
   <planner class="skate::SkatingPlanner">

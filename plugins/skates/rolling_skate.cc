@@ -45,6 +45,16 @@ void RollingSkate::ConfigureCommon(const ParameterReader& params, const SkatePri
   claw.radius = claw_radius_;
   claw.friction = params.GetDouble("claw_friction", 0.8, 0.0, 2.0);
   geometry_.primitives.push_back(claw);
+  // A second claw at the heel (optional): a leg that pushes by moving its foot forward (the
+  // front legs skating backward) pitches the foot nose-up, onto the heel.
+  has_heel_claw_ = params.Has("heel_claw_position");
+  if (has_heel_claw_) {
+    SkatePrimitive heel = claw;
+    heel.name = "heel_claw";
+    p_FH_F_ = GetVector3(params, "heel_claw_position", Eigen::Vector3d::Zero());
+    heel.X_FP.translation() = p_FH_F_;
+    geometry_.primitives.push_back(heel);
+  }
 
   SkatePrimitive mount;
   mount.kind = SkatePrimitive::Kind::kMount;
@@ -79,7 +89,13 @@ ContactFrame RollingSkate::ComputeContact(const Eigen::Isometry3d& X_IF,
   ContactFrame c;
   c.R_IT = internal::GlideFrame(R_IB, terrain.n_I);
   if (phase == LegPhase::kPush) {
-    c.p_IWi_I = X_IF * p_FK_F_ - claw_radius_ * terrain.n_I;
+    // The claw nearer the ground pushes.
+    Eigen::Vector3d p_IK_I = X_IF * p_FK_F_;
+    if (has_heel_claw_) {
+      const Eigen::Vector3d p_IH_I = X_IF * p_FH_F_;
+      if (terrain.n_I.dot(p_IH_I) < terrain.n_I.dot(p_IK_I)) p_IK_I = p_IH_I;
+    }
+    c.p_IWi_I = p_IK_I - claw_radius_ * terrain.n_I;
   } else {
     c.p_IWi_I = internal::LowestPointOfCircle(X_IF * p_FC_F_, X_IF.linear().col(1), glide_radius_,
                                               terrain.n_I);

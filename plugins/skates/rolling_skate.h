@@ -31,6 +31,8 @@ class RollingSkate : public SkateModel {
   double glide_radius_{0.0};
   Eigen::Vector3d p_FK_F_{Eigen::Vector3d::Zero()};  // centre of the claw tip sphere
   double claw_radius_{0.0};
+  bool has_heel_claw_{false};
+  Eigen::Vector3d p_FH_F_{Eigen::Vector3d::Zero()};  // centre of the heel claw's tip sphere
   double mu_lateral_{0.0};
   double mu_push_{0.0};
   double f_normal_min_{0.0};

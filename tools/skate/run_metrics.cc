@@ -140,8 +140,15 @@ RunMetrics ComputeRunMetrics(const RunInfo& info) {
     if (r > w0) path_window += d;
   }
   const double t_window = gt.At(n - 1, c_t) - gt.At(w0, c_t);
+  // Skating backward (any tick in mode skate_backward): distances count backward, and the hind
+  // legs are the gliding pair.
+  bool backward = false;
+  {
+    const int p_mode = plan.Column("mode");
+    for (size_t k = 0; k < plan.rows() && !backward; ++k) backward = plan.At(k, p_mode) == 2.0;
+  }
   v["distance"] = path;
-  v["straight_distance"] = h.dot(xy(n - 1) - xy(0));
+  v["straight_distance"] = (backward ? -1.0 : 1.0) * h.dot(xy(n - 1) - xy(0));
   v["mean_speed"] = t_window > 0 ? path_window / t_window : 0.0;
   v["lateral_drift"] = std::abs(l.dot(xy(n - 1) - xy(0)));
   const double work = gt.At(n - 1, c_work) - gt.At(w0, c_work);
@@ -188,8 +195,8 @@ RunMetrics ComputeRunMetrics(const RunInfo& info) {
   };
   if (info.skating) {
     long front_steps = 0, front_contact = 0, claw_outside = 0, steps = 0;
-    // Rolling without slip: each wheel's rim speed against the base's forward speed (heading
-    // frame, signed), summed over the steps that wheel glides on the ground.
+    // Rolling without slip: each gliding wheel's rim speed against the base's forward speed
+    // (heading frame, signed), summed over the steps that wheel glides on the ground.
     std::vector<double> wheel_sum(legs, 0.0), base_sum(legs, 0.0);
     for (size_t r = w0; r < n; ++r) {
       ++steps;
@@ -198,12 +205,15 @@ RunMetrics ComputeRunMetrics(const RunInfo& info) {
       for (int i = 0; i < legs; ++i) {
         const int phase = phase_at(r, i);
         const bool gliding = gt.At(r, glide_col[i]) > 1.0;
-        if (info.leg_x[i] > 0) {
+        if ((info.leg_x[i] > 0) != backward) {  // the gliding pair
           ++front_steps;
           if (gliding) ++front_contact;
         }
         if (phase != 1 && gt.At(r, claw_col[i]) > 5.0) ++claw_outside;
-        if (info.wheel_radius > 0 && phase == 0 && gliding) {
+        // The gliding pair only: their feet stay put under the torso, so the torso's speed is
+        // their wheels' ground speed; a pusher's foot still moves in the torso frame after its
+        // swing (set down, then pulled to its nominal place).
+        if (info.wheel_radius > 0 && phase == 0 && gliding && (info.leg_x[i] > 0) != backward) {
           wheel_sum[i] += gt.At(r, wheel_col[i]) * info.wheel_radius;
           base_sum[i] += v_forward;
         }
@@ -219,15 +229,23 @@ RunMetrics ComputeRunMetrics(const RunInfo& info) {
     v["claw_contact_outside_push"] = steps ? static_cast<double>(claw_outside) / (steps * legs) : 0;
     if (info.wheel_radius > 0) v["wheel_speed_error"] = wheel_error;
     // Pushes: which leg, did its claw bite, and where was the COM when it began.
-    int pushes = 0, bitten = 0, alternations = 0, last_leg = -1;
+    int pushes = 0, bitten = 0, alternations = 0, successions = 0, last_leg = -1;
     double min_shift = 1e9, last_com_lateral = 0;
     bool have_last = false;
     std::vector<int> previous(legs, 0);
     for (size_t r = 0; r < n; ++r) {
       for (int i = 0; i < legs; ++i) {
         const int phase = phase_at(r, i);
-        if (phase == 1 && previous[i] != 1) {  // a push begins
+        bool brake = false;  // both pushers' claws down at once: a brake, not a push
+        for (int j = 0; j < legs && phase == 1; ++j)
+          brake = brake || (j != i && phase_at(r, j) == 1);
+        if (brake) {
+          last_leg = -1;  // the gait starts afresh after a brake
+          have_last = false;
+        }
+        if (phase == 1 && previous[i] != 1 && !brake) {  // a push begins
           ++pushes;
+          if (last_leg >= 0) ++successions;
           if (last_leg >= 0 && last_leg != i) ++alternations;
           const double com_lateral = l.dot(Eigen::Vector2d(gt.At(r, c_comx), gt.At(r, c_comx + 1)));
           if (have_last && last_leg != i) {
@@ -248,7 +266,7 @@ RunMetrics ComputeRunMetrics(const RunInfo& info) {
     }
     v["pushes"] = pushes;
     v["claw_bite_fraction"] = pushes ? static_cast<double>(bitten) / pushes : 0;
-    v["push_alternation"] = pushes > 1 ? static_cast<double>(alternations) / (pushes - 1) : 0;
+    v["push_alternation"] = successions > 0 ? static_cast<double>(alternations) / successions : 0;
     v["com_shift_before_push"] = pushes > 1 ? min_shift : 0;
   }
 
