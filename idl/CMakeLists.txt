@@ -8,6 +8,8 @@
 
 find_program(FASTDDSGEN fastddsgen REQUIRED)
 find_package(Threads REQUIRED)
+# Only to check DDS-Security files before Fast DDS (which links it too) silently rejects them.
+find_package(OpenSSL REQUIRED)
 
 set(SKATE_IDL_FILES
   ${CMAKE_CURRENT_SOURCE_DIR}/skate_msgs.idl
@@ -46,13 +48,14 @@ add_library(skate_transport STATIC
   transport/src/lockstep.cc
   transport/src/mapping.cc
   transport/src/messages.cc
-  transport/src/participant.cc)
+  transport/src/participant.cc
+  transport/src/security.cc)
 add_library(skate::transport ALIAS skate_transport)
 set_target_properties(skate_transport PROPERTIES POSITION_INDEPENDENT_CODE ON)
 target_include_directories(skate_transport PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/transport/include>)
 # skate::idl is public: mapping.h exposes the generated types to tests and raw-DDS tools.
-target_link_libraries(skate_transport PUBLIC skate::core skate::idl PRIVATE Threads::Threads)
+target_link_libraries(skate_transport PUBLIC skate::core skate::idl PRIVATE Threads::Threads OpenSSL::Crypto)
 # Last place the profiles are looked for: the source tree, for executables run from the build
 # tree (installed ones find <prefix>/share/skate/configs/dds first).
 target_compile_definitions(skate_transport PRIVATE

@@ -18,6 +18,7 @@
 #include "control_loop.h"
 #include "host_log.h"
 #include "loop_timing.h"
+#include "operator_filter.h"
 #include "skate/config/robot_config.h"
 #include "skate/config/scenario_config.h"
 #include "skate/periodic_timer.h"
@@ -25,6 +26,7 @@
 #include "skate/transport/dds_environment.h"
 #include "skate/transport/lockstep.h"
 #include "skate/transport/messages.h"
+#include "skate/transport/security.h"
 
 namespace skate::host {
 namespace {
@@ -39,8 +41,8 @@ struct Options {
   bool realtime{false};
   double duration{0.0};  // 0: until the sim stops (lockstep) / the scenario's duration
   double damping{2.0};
-  double deadman{0.5};  // s of robot time without operator commands before stopping
-  double max_speed{1.0}, max_yaw_rate{0.5};
+  OperatorLimits limits;
+  std::string security;  // DDS-Security directory (skate security init), or $SKATE_DDS_SECURITY
   double match_timeout{20.0};
   double step_timeout{2.0};
   bool quiet{false};
@@ -89,46 +91,36 @@ void FillRecord(const SensorFrame& s, const ControlLoop& loop, const OperatorCom
   r->compute_time = compute;
 }
 
-// Operator commands over DDS: bounded, non-finite rejected, decaying to a stop when they stop
-// arriving (deadman, in robot time).
+// Operator commands over DDS (rt/cmd_vel, skate/mode_request) through the OperatorFilter:
+// bounded, non-finite rejected, decelerating to a stop when they stop arriving (deadman, in
+// robot time). Real time: TakeLatest and the filter allocate nothing.
 class OperatorInput {
  public:
-  OperatorInput(transport::Participant& participant, const Options& options)
-      : twist_(participant), mode_(participant), options_(options) {}
+  OperatorInput(transport::Participant& participant, const OperatorLimits& limits)
+      : twist_(participant), mode_(participant), filter_(limits) {}
   OperatorCommand Update(double time) {
     transport::Twist twist;
-    if (twist_.TakeLatest(&twist)) {
-      OperatorCommand candidate = command_;
-      transport::ApplyTwist(twist, &candidate);
-      if (std::isfinite(candidate.v_forward) && std::isfinite(candidate.v_lateral) &&
-          std::isfinite(candidate.yaw_rate)) {
-        command_.v_forward =
-            std::clamp(candidate.v_forward, -options_.max_speed, options_.max_speed);
-        command_.v_lateral =
-            std::clamp(candidate.v_lateral, -options_.max_speed, options_.max_speed);
-        command_.yaw_rate =
-            std::clamp(candidate.yaw_rate, -options_.max_yaw_rate, options_.max_yaw_rate);
-        last_command_time_ = time;
-      } else {
-        ++rejected_;
-      }
+    if (twist_.TakeLatest(&twist) &&
+        filter_.Receive(time, twist.linear.x(), twist.linear.y(), twist.angular.z()) &&
+        filter_.accepted() == 1) {
+      // For the latency figure of the tests: the wall clock of the tick that first used a
+      // command (clock_gettime is a vDSO read, fine in the loop).
+      timespec now{};
+      clock_gettime(CLOCK_REALTIME, &now);
+      first_command_wall_time_ = static_cast<double>(now.tv_sec) + now.tv_nsec * 1e-9;
     }
     transport::ModeRequest request;
-    if (mode_.TakeLatest(&request)) transport::ApplyMode(request, &command_);
-    if (time - last_command_time_ > options_.deadman) {
-      command_.v_forward = command_.v_lateral = command_.yaw_rate = 0.0;
-    }
-    return command_;
+    if (mode_.TakeLatest(&request)) filter_.SetMode(request.mode);
+    return filter_.Update(time);
   }
-  std::uint64_t rejected() const { return rejected_; }
+  const OperatorFilter& filter() const { return filter_; }
+  double first_command_wall_time() const { return first_command_wall_time_; }
 
  private:
   transport::Reader<transport::Twist> twist_;
   transport::Reader<transport::ModeRequest> mode_;
-  Options options_;
-  OperatorCommand command_;
-  double last_command_time_{-1e9};
-  std::uint64_t rejected_{0};
+  OperatorFilter filter_;
+  double first_command_wall_time_{-1.0};
 };
 
 void FillStatus(const ControlLoop& loop, const LoopTiming& timing, transport::ControllerStatus* s) {
@@ -161,13 +153,14 @@ int Run(const Options& o) {
   po.domain = domain;
   po.profile = config.dds_profile;
   po.name = "skate-host";
+  po.security = transport::SecurityFilesIn(transport::ResolveSecurityDir(o.security), "host");
   transport::Participant participant(po);
   transport::LockstepOptions lo;
   lo.match_timeout = std::chrono::milliseconds(static_cast<int>(o.match_timeout * 1000));
   lo.step_timeout = std::chrono::milliseconds(static_cast<int>(o.step_timeout * 1000));
   transport::HostLockstep lockstep(participant, lo);
   transport::Writer<transport::ControllerStatus> status_writer(participant);
-  OperatorInput operator_input(participant, o);
+  OperatorInput operator_input(participant, o.limits);
 
   std::unique_ptr<HostLog> log;
   if (!o.report.empty()) {
@@ -189,9 +182,10 @@ int Run(const Options& o) {
   const double duration = o.duration > 0 ? o.duration : (scenario ? scenario->duration : 0.0);
   const std::int64_t total_steps = duration > 0 ? std::llround(duration * config.control_hz) : -1;
   if (!o.quiet) {
-    std::fprintf(stderr, "skate-host: %s, domain %d, %s, %s\n", config.name.c_str(), domain,
+    std::fprintf(stderr, "skate-host: %s, domain %d, %s, %s%s\n", config.name.c_str(), domain,
                  o.realtime ? "real time" : "lockstep",
-                 scenario ? ("scenario " + scenario->name).c_str() : "operator over DDS");
+                 scenario ? ("scenario " + scenario->name).c_str() : "operator over DDS",
+                 po.security.enabled() ? ", DDS security on" : "");
   }
 
   int exit_code = 0;
@@ -287,20 +281,25 @@ int Run(const Options& o) {
   if (!o.report.empty()) {
     std::FILE* f = std::fopen((o.report + "/host_summary.json").c_str(), "w");
     if (f) {
-      std::fprintf(f,
-                   "{\"ticks\": %lld, \"compute_p50_us\": %.2f, \"compute_p99_us\": %.2f, "
-                   "\"compute_max_us\": %.2f, \"period_p50_us\": %.2f, \"period_p99_us\": %.2f, "
-                   "\"period_max_us\": %.2f, \"overruns\": %lld, \"log_dropped\": %llu, "
-                   "\"fault\": \"%s\", \"fault_source\": \"%s\", \"fault_step\": %lld, "
-                   "\"operator_rejected\": %llu}\n",
-                   static_cast<long long>(timing.compute.count()),
-                   timing.compute.Quantile(0.5) * 1e6, timing.compute.Quantile(0.99) * 1e6,
-                   timing.compute.max() * 1e6, timing.period.Quantile(0.5) * 1e6,
-                   timing.period.Quantile(0.99) * 1e6, timing.period.max() * 1e6,
-                   static_cast<long long>(timing.overruns),
-                   static_cast<unsigned long long>(log ? log->dropped() : 0), loop.fault_reason(),
-                   loop.fault_source(), static_cast<long long>(loop.fault_step()),
-                   static_cast<unsigned long long>(operator_input.rejected()));
+      std::fprintf(
+          f,
+          "{\"ticks\": %lld, \"compute_p50_us\": %.2f, \"compute_p99_us\": %.2f, "
+          "\"compute_max_us\": %.2f, \"period_p50_us\": %.2f, \"period_p99_us\": %.2f, "
+          "\"period_max_us\": %.2f, \"overruns\": %lld, \"log_dropped\": %llu, "
+          "\"fault\": \"%s\", \"fault_source\": \"%s\", \"fault_step\": %lld, "
+          "\"operator_rejected\": %llu, \"operator_accepted\": %llu, "
+          "\"operator_deadman_stops\": %llu, \"operator_first_command_time\": %.4f, "
+          "\"operator_first_command_wall_time\": %.6f}\n",
+          static_cast<long long>(timing.compute.count()), timing.compute.Quantile(0.5) * 1e6,
+          timing.compute.Quantile(0.99) * 1e6, timing.compute.max() * 1e6,
+          timing.period.Quantile(0.5) * 1e6, timing.period.Quantile(0.99) * 1e6,
+          timing.period.max() * 1e6, static_cast<long long>(timing.overruns),
+          static_cast<unsigned long long>(log ? log->dropped() : 0), loop.fault_reason(),
+          loop.fault_source(), static_cast<long long>(loop.fault_step()),
+          static_cast<unsigned long long>(operator_input.filter().rejected()),
+          static_cast<unsigned long long>(operator_input.filter().accepted()),
+          static_cast<unsigned long long>(operator_input.filter().deadman_stops()),
+          operator_input.filter().first_command_time(), operator_input.first_command_wall_time());
       std::fclose(f);
     }
   }
@@ -325,6 +324,22 @@ int main(int argc, char** argv) {
   app.add_option("--damping", o.damping, "Joint damping of the safe state, N·m·s/rad");
   app.add_option("--match-timeout", o.match_timeout, "Seconds to wait for the sim/HAL");
   app.add_option("--step-timeout", o.step_timeout, "Seconds to wait for one lockstep step");
+  app.add_option("--max-speed", o.limits.max_speed, "Operator speed bound, m/s")
+      ->check(CLI::Range(0.0, 5.0));
+  app.add_option("--max-yaw-rate", o.limits.max_yaw_rate, "Operator yaw-rate bound, rad/s")
+      ->check(CLI::Range(0.0, 5.0));
+  app.add_option("--max-acceleration", o.limits.max_acceleration,
+                 "Bound on the change of the commanded velocity, m/s²")
+      ->check(CLI::Range(0.01, 20.0));
+  app.add_option("--max-yaw-acceleration", o.limits.max_yaw_acceleration,
+                 "Bound on the change of the commanded yaw rate, rad/s²")
+      ->check(CLI::Range(0.01, 50.0));
+  app.add_option("--deadman", o.limits.deadman,
+                 "Seconds of robot time without an operator command before stopping")
+      ->check(CLI::Range(0.05, 10.0));
+  app.add_option("--security", o.security,
+                 "DDS-Security directory from `skate security init` (identity host); default "
+                 "$SKATE_DDS_SECURITY, unset: off");
   app.add_flag("-q,--quiet", o.quiet, "No progress on stderr");
   CLI11_PARSE(app, argc, argv);
   try {

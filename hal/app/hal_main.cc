@@ -32,6 +32,7 @@
 #include "skate/transport/dds_environment.h"
 #include "skate/transport/lockstep.h"
 #include "skate/transport/messages.h"
+#include "skate/transport/security.h"
 
 namespace skate::hal {
 namespace {
@@ -109,6 +110,7 @@ int Run(const Options& o) {
   po.profile = config.dds_profile + "_udp_only";
   po.data_sharing = false;
   po.name = "skate-hal";
+  po.security = transport::SecurityFilesIn(transport::ResolveSecurityDir(""), "hal");
   transport::Participant participant(po);
   transport::LockstepOptions lo;
   lo.match_timeout = std::chrono::milliseconds(static_cast<int>(o.match_timeout * 1000));

@@ -25,6 +25,7 @@
 #include "skate/transport/dds_environment.h"
 #include "skate/transport/lockstep.h"
 #include "skate/transport/messages.h"
+#include "skate/transport/security.h"
 
 namespace skate::sim {
 namespace {
@@ -41,6 +42,7 @@ struct Options {
   double command_timeout_periods{3.0};
   double damping{2.0};
   bool quiet{false};
+  std::string security;  // DDS-Security directory, or $SKATE_DDS_SECURITY
 };
 
 void ToTransport(const GroundTruth& gt, std::int64_t control_step, int substep,
@@ -98,6 +100,7 @@ int Run(const Options& o) {
   po.domain = domain;
   po.profile = config.dds_profile;
   po.name = "skate-sim";
+  po.security = transport::SecurityFilesIn(transport::ResolveSecurityDir(o.security), "sim");
   transport::Participant participant(po);
   transport::LockstepOptions lo;
   lo.match_timeout = std::chrono::milliseconds(static_cast<int>(o.match_timeout * 1000));
@@ -223,6 +226,9 @@ int main(int argc, char** argv) {
                "Put the true base state in the sensor frames (debugging estimator only)");
   app.add_option("--match-timeout", o.match_timeout, "Seconds to wait for the host");
   app.add_option("--step-timeout", o.step_timeout, "Seconds to wait for one command");
+  app.add_option("--security", o.security,
+                 "DDS-Security directory from `skate security init` (identity sim); default "
+                 "$SKATE_DDS_SECURITY, unset: off");
   app.add_flag("-q,--quiet", o.quiet, "No progress on stderr");
   CLI11_PARSE(app, argc, argv);
   try {

@@ -56,6 +56,32 @@ std::string Describe(const ParticipantOptions& o) {
          std::to_string(o.domain);
 }
 
+// The builtin plugins and their files, as participant properties (Fast DDS 2.9 reads them
+// only from there; file:// plus an absolute path).
+void AddSecurityProperties(const SecurityFiles& f, dds::DomainParticipantQos* qos) {
+  auto& props = qos->properties().properties();
+  auto add = [&props](const std::string& name, const std::string& value) {
+    props.emplace_back(name, value);
+  };
+  const std::string pki = "dds.sec.auth.builtin.PKI-DH.";
+  const std::string ac = "dds.sec.access.builtin.Access-Permissions.";
+  add("dds.sec.auth.plugin", "builtin.PKI-DH");
+  add(pki + "identity_ca", "file://" + f.identity_ca);
+  add(pki + "identity_certificate", "file://" + f.identity_certificate);
+  add(pki + "private_key", "file://" + f.private_key);
+  add("dds.sec.access.plugin", "builtin.Access-Permissions");
+  add(ac + "permissions_ca", "file://" + f.permissions_ca);
+  add(ac + "governance", "file://" + f.governance);
+  add(ac + "permissions", "file://" + f.permissions);
+  add("dds.sec.crypto.plugin", "builtin.AES-GCM-GMAC");
+}
+
+std::string SecurityNote(const SecurityFiles& f) {
+  if (!f.enabled()) return "";
+  return "; DDS security with " + f.identity_certificate + ", " + f.permissions + ", " +
+         f.governance;
+}
+
 bool IsLockstep(const std::string& profile) { return profile.rfind("lockstep_", 0) == 0; }
 
 // Lockstep correctness rests on these three; the XML may tune anything else.
@@ -85,9 +111,16 @@ ParticipantImpl::ParticipantImpl(const ParticipantOptions& options) : options_(o
     throw std::runtime_error("no DDS participant " + Describe(options_));
   }
   qos.name(options_.name);
+  if (options_.security.enabled()) {
+    // Fast DDS only logs why a security file is bad and returns no participant; check first so
+    // the error names the file.
+    CheckSecurityFiles(options_.security);
+    AddSecurityProperties(options_.security, &qos);
+  }
   participant_ = factory->create_participant(static_cast<dds::DomainId_t>(options_.domain), qos);
   if (participant_ == nullptr) {
-    throw std::runtime_error("cannot create the DDS participant (" + Describe(options_) + ")");
+    throw std::runtime_error("cannot create the DDS participant (" + Describe(options_) +
+                             SecurityNote(options_.security) + ")");
   }
   publisher_ = participant_->create_publisher(dds::PUBLISHER_QOS_DEFAULT);
   subscriber_ = participant_->create_subscriber(dds::SUBSCRIBER_QOS_DEFAULT);
@@ -143,7 +176,12 @@ dds::DataWriter* ParticipantImpl::CreateWriter(dds::Topic* topic, const std::str
   dds::DataWriter* writer = publisher_->create_datawriter(topic, qos);
   if (writer == nullptr) {
     throw std::runtime_error("cannot create the DDS writer of " + topic->get_name() + " (profile " +
-                             profile + ")");
+                             profile +
+                             (options_.security.enabled() ? "; DDS security: do the permissions " +
+                                                                options_.security.permissions +
+                                                                " grant publishing this topic?"
+                                                          : std::string{}) +
+                             ")");
   }
   return writer;
 }
@@ -160,7 +198,12 @@ dds::DataReader* ParticipantImpl::CreateReader(dds::Topic* topic, const std::str
   dds::DataReader* reader = subscriber_->create_datareader(topic, qos);
   if (reader == nullptr) {
     throw std::runtime_error("cannot create the DDS reader of " + topic->get_name() + " (profile " +
-                             profile + ")");
+                             profile +
+                             (options_.security.enabled() ? "; DDS security: do the permissions " +
+                                                                options_.security.permissions +
+                                                                " grant subscribing to this topic?"
+                                                          : std::string{}) +
+                             ")");
   }
   return reader;
 }

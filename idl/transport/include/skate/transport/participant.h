@@ -6,6 +6,8 @@
 #include <memory>
 #include <string>
 
+#include "skate/transport/security.h"
+
 namespace skate::transport {
 
 namespace internal {
@@ -21,13 +23,18 @@ struct ParticipantOptions {
   // Off: samples travel over the participant's transports even between processes of one host
   // (benchmarks compare the two). On, Fast DDS uses data-sharing where it applies.
   bool data_sharing{true};
+  // DDS-Security (security.h): off unless the files are set. On, the participant
+  // authenticates (PKI-DH), enforces the signed permissions (Access-Permissions) and
+  // encrypts/signs as the governance says (AES-GCM-GMAC); Fast DDS then delivers no sample by
+  // data-sharing.
+  SecurityFiles security;
 };
 
 class Participant {
  public:
   // Loads the profiles file (once per process) and creates the participant, its publisher and
   // subscriber, and the liveliness keep-alive timer. Throws std::runtime_error on failure with
-  // the file, profile and domain in the message.
+  // the file, profile and domain in the message (with security: the security file at fault).
   explicit Participant(const ParticipantOptions& options);
   // Every Writer and Reader made on this participant must be destroyed first.
   ~Participant();
