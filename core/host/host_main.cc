@@ -45,6 +45,7 @@ struct Options {
   std::string security;  // DDS-Security directory (skate security init), or $SKATE_DDS_SECURITY
   double match_timeout{20.0};
   double step_timeout{2.0};
+  double sensor_timeout{0.1};  // s without sensors before the real-time host faults
   bool quiet{false};
 };
 
@@ -248,6 +249,7 @@ int Run(const Options& o) {
     PeriodicTimer timer(period);
     auto last = Clock::now();
     int stale = 0;
+    const int stale_limit = std::max(1, static_cast<int>(std::lround(o.sensor_timeout / period)));
     bool have_sensors = false;
     const std::int64_t max_ticks = total_steps;
     for (std::int64_t k = 0; max_ticks < 0 || k < max_ticks; ++k) {
@@ -259,8 +261,8 @@ int Run(const Options& o) {
         have_sensors = true;
         stale = 0;
         tick(sensors);
-      } else if (have_sensors && ++stale > 40) {  // 0.1 s at 400 Hz without sensors
-        loop.Fault(sensors.step, "stale sensors (no sample for 40 periods)");
+      } else if (have_sensors && ++stale > stale_limit) {
+        loop.Fault(sensors.step, "stale sensors (none within --sensor-timeout)");
         lockstep.PublishCommand(loop.command());
         if (lockstep.sensors().Peer().Lost() || lockstep.sensors().Peer().Gone()) break;
       }
@@ -324,6 +326,9 @@ int main(int argc, char** argv) {
   app.add_option("--damping", o.damping, "Joint damping of the safe state, N·m·s/rad");
   app.add_option("--match-timeout", o.match_timeout, "Seconds to wait for the sim/HAL");
   app.add_option("--step-timeout", o.step_timeout, "Seconds to wait for one lockstep step");
+  app.add_option("--sensor-timeout", o.sensor_timeout,
+                 "Real time: seconds without sensors before faulting to damping (default 0.1)")
+      ->check(CLI::Range(0.01, 5.0));
   app.add_option("--max-speed", o.limits.max_speed, "Operator speed bound, m/s")
       ->check(CLI::Range(0.0, 5.0));
   app.add_option("--max-yaw-rate", o.limits.max_yaw_rate, "Operator yaw-rate bound, rad/s")

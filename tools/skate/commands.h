@@ -36,4 +36,11 @@ struct RegressOptions {
 // Runs every scenario (the Table I gaits several times), writes Table I and the figures.
 int RunRegress(const RegressOptions& options);
 
+struct SecurityInitOptions {
+  std::string dir;
+  bool force{false};  // replace an existing setup
+};
+// `skate security init DIR`: CA, identities, signed governance and permissions (openssl).
+int RunSecurityInit(const SecurityInitOptions& options);
+
 }  // namespace skate::tools

@@ -2,6 +2,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include "../teleop/teleop_command.h"
 #include "commands.h"
 #include "skate/version.h"
 
@@ -53,7 +54,65 @@ int main(int argc, char** argv) {
                       "A band/ratio check known to fail (an open issue): reported, must still "
                       "fail; repeatable");
 
+  skate::teleop::TeleopOptions teleop_options;
+  CLI::App* teleop = app.add_subcommand(
+      "teleop",
+      "Drive a robot running in real time over DDS (rt/cmd_vel, ROS 2 Twist): a scenario's "
+      "commands on the wall clock, the keyboard, or a joystick");
+  teleop
+      ->add_option("--script", teleop_options.script,
+                   "Scenario XML: play its <commands> live, then stop")
+      ->check(CLI::ExistingFile);
+  teleop->add_flag("--keyboard", teleop_options.keyboard,
+                   "Arrows/WASD change speed and yaw rate, space stops, 1-4 mode, q quits");
+  teleop->add_option("--joystick", teleop_options.joystick,
+                     "Joystick device (/dev/input/jsN, js_event records)");
+  teleop->add_option(
+      "--joystick-config", teleop_options.joystick_config,
+      "Joystick mapping ini file (key = value; see tools/teleop/joystick_mapping.h)");
+  teleop->add_option("--joystick-set", teleop_options.joystick_set,
+                     "Mapping override key=value (e.g. axis_yaw=3); repeatable");
+  teleop->add_option("--config", teleop_options.config,
+                     "Robot config: its DDS domain and profile (default: the script's)");
+  teleop->add_option("--domain", teleop_options.domain, "DDS domain")->check(CLI::Range(0, 232));
+  teleop->add_option("--profile", teleop_options.profile,
+                     "DDS participant profile (loopback, lan, lan_udp_only, ...)");
+  teleop->add_option("--security", teleop_options.security,
+                     "DDS-Security directory from `skate security init` (default "
+                     "$SKATE_DDS_SECURITY; unset: off)");
+  teleop->add_option("--identity", teleop_options.identity,
+                     "Identity in the security directory (default teleop)");
+  teleop->add_option("--rate", teleop_options.rate, "Commands per second (default 20)")
+      ->check(CLI::Range(2.0, 200.0));
+  teleop
+      ->add_option("--wait-for-robot", teleop_options.wait_for_robot,
+                   "Script mode: seconds to wait for the robot to subscribe (default 20)")
+      ->check(CLI::Range(0.0, 600.0));
+  teleop->add_option("--speed-step", teleop_options.speed_step, "Keyboard: m/s per key press")
+      ->check(CLI::Range(0.001, 1.0));
+  teleop->add_option("--yaw-step", teleop_options.yaw_step, "Keyboard: rad/s per key press")
+      ->check(CLI::Range(0.001, 1.0));
+  teleop->add_option("--max-speed", teleop_options.max_speed, "Keyboard: speed bound, m/s")
+      ->check(CLI::Range(0.0, 5.0));
+  teleop
+      ->add_option("--max-yaw-rate", teleop_options.max_yaw_rate, "Keyboard: yaw-rate bound, rad/s")
+      ->check(CLI::Range(0.0, 5.0));
+  teleop->add_flag("--echo", teleop_options.echo, "Print each new command on stdout");
+  teleop->add_flag("-q,--quiet", teleop_options.quiet, "No status on stderr");
+
+  skate::tools::SecurityInitOptions security_options;
+  CLI::App* security = app.add_subcommand("security", "DDS-Security files (openssl)");
+  security->require_subcommand(1);
+  CLI::App* security_init = security->add_subcommand(
+      "init",
+      "Make a CA, identities (host, sim, hal, teleop, observer) and signed governance "
+      "and permissions in DIR");
+  security_init->add_option("dir", security_options.dir, "Directory to fill")->required();
+  security_init->add_flag("--force", security_options.force, "Replace an existing setup");
+
   CLI11_PARSE(app, argc, argv);
+  if (teleop->parsed()) return skate::teleop::RunTeleop(teleop_options);
+  if (security_init->parsed()) return skate::tools::RunSecurityInit(security_options);
   regress_options.vary_friction = !fixed_friction;
   if (regress->parsed()) return skate::tools::RunRegress(regress_options);
   if (run->parsed()) return skate::tools::RunScenario(run_options);
