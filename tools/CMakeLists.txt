@@ -11,6 +11,20 @@ target_link_libraries(skate PRIVATE skate::core skate::transport CLI11::CLI11)
 skate_set_warnings(skate)
 install(TARGETS skate RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 
+# The shipped OctoMap terrains, written at build time into <build>/data (never committed).
+find_package(octomap REQUIRED)
+add_executable(skate-terrain terrain/skate_terrain.cc)
+target_link_libraries(skate-terrain PRIVATE ${OCTOMAP_LIBRARIES} CLI11::CLI11)
+target_include_directories(skate-terrain SYSTEM PRIVATE ${OCTOMAP_INCLUDE_DIRS})
+skate_set_warnings(skate-terrain)
+set(SKATE_MAPPED_FLOOR ${PROJECT_BINARY_DIR}/data/mapped_floor.bt)
+add_custom_command(OUTPUT ${SKATE_MAPPED_FLOOR}
+  COMMAND skate-terrain ${SKATE_MAPPED_FLOOR} --x -2 12 --y -2 2 --resolution 0.1 --height 0
+  DEPENDS skate-terrain COMMENT "OctoMap terrain mapped_floor.bt")
+add_custom_target(skate_terrain_maps ALL DEPENDS ${SKATE_MAPPED_FLOOR})
+install(TARGETS skate-terrain RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(FILES ${SKATE_MAPPED_FLOOR} DESTINATION ${CMAKE_INSTALL_DATADIR}/skate/data)
+
 if(TARGET skate::sim_physics)
   add_executable(skate-inprocess inprocess/skate_inprocess.cc)
   target_link_libraries(skate-inprocess PRIVATE skate::core skate::sim_physics CLI11::CLI11)

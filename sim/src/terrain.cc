@@ -142,6 +142,52 @@ void AddVoxelBoxes(BuiltTerrain* t, const OctomapTerrain& o) {
   AddObject(t, std::move(compound), btTransform::getIdentity(), o.friction);
 }
 
+// The 2.5D map as boxes from the floor up, one per maximal rectangle of columns of the same
+// height (greedy: along x, then as many rows as match): a flat area is one box, so a wheel
+// meets an edge only where the ground really steps (on a heightfield or per-voxel boxes small
+// wheels hit every cell's inner edges).
+void AddMergedColumns(BuiltTerrain* t, const OctomapTerrain& o) {
+  const HeightfieldTerrain hf = OctomapToHeightfield(o.file, o.floor, o.line);
+  const double floor_z = hf.MinHeight();
+  const int nx = hf.columns, ny = hf.rows;
+  auto height = [&](int i, int j) { return hf.heights[static_cast<size_t>(j) * nx + i]; };
+  std::vector<char> done(hf.heights.size(), 0);
+  auto compound = std::make_unique<btCompoundShape>(/*enableDynamicAabbTree=*/true);
+  const double res = hf.spacing.x();
+  for (int j = 0; j < ny; ++j) {
+    for (int i = 0; i < nx; ++i) {
+      const double top = height(i, j);
+      if (done[static_cast<size_t>(j) * nx + i] || top - floor_z < 1e-9) continue;
+      int i1 = i;
+      while (i1 + 1 < nx && !done[static_cast<size_t>(j) * nx + i1 + 1] && height(i1 + 1, j) == top)
+        ++i1;
+      int j1 = j;
+      for (bool grow = true; grow && j1 + 1 < ny;) {
+        for (int k = i; k <= i1 && grow; ++k) {
+          grow = !done[static_cast<size_t>(j1 + 1) * nx + k] && height(k, j1 + 1) == top;
+        }
+        if (grow) ++j1;
+      }
+      for (int jj = j; jj <= j1; ++jj) {
+        for (int ii = i; ii <= i1; ++ii) done[static_cast<size_t>(jj) * nx + ii] = 1;
+      }
+      // Sample (i, j) is the centre of its column's cell.
+      const Eigen::Vector3d size((i1 - i + 1) * res, (j1 - j + 1) * res, top - floor_z);
+      const Eigen::Vector3d centre(hf.origin.x() + 0.5 * (i + i1) * res,
+                                   hf.origin.y() + 0.5 * (j + j1) * res, 0.5 * (top + floor_z));
+      auto box = std::make_unique<btBoxShape>(ToBullet(Eigen::Vector3d(0.5 * size)));
+      compound->addChildShape(btTransform(btQuaternion::getIdentity(), ToBullet(centre)),
+                              box.get());
+      t->shapes.push_back(std::move(box));
+    }
+  }
+  if (compound->getNumChildShapes() == 0) {
+    throw ConfigError(o.file, 0, "<octomap> at line " + std::to_string(o.line),
+                      "the OctoMap has no column above its floor");
+  }
+  AddObject(t, std::move(compound), btTransform::getIdentity(), o.friction);
+}
+
 }  // namespace
 
 BuiltTerrain BuildTerrain(const WorldDescription& world) {
@@ -161,6 +207,8 @@ BuiltTerrain BuildTerrain(const WorldDescription& world) {
       HeightfieldTerrain hf = OctomapToHeightfield(o.file, o.floor, o.line);
       hf.friction = o.friction;
       AddHeightfield(&t, hf, o.file);
+    } else if (o.mode == OctomapTerrain::Mode::kColumns) {
+      AddMergedColumns(&t, o);
     } else {
       AddVoxelBoxes(&t, o);
     }

@@ -115,6 +115,37 @@ std::string Resolve(const std::string& world_file, const std::string& path) {
   return (fs::absolute(world_file).parent_path() / p).lexically_normal().string();
 }
 
+// A map file (an OctoMap .bt): beside the world file, else in each folder of SKATE_DATA_PATH
+// (colon-separated), else in the data folder of this build or install (<exe>/../data,
+// <exe>/../share/skate/data), where the build writes the shipped maps. Every folder tried is
+// listed in `searched` when none has it.
+std::string FindMapFile(const std::string& world_file, const std::string& path,
+                        std::string* searched) {
+  const std::string beside = Resolve(world_file, path);
+  if (fs::exists(beside) || fs::path(path).is_absolute()) return beside;
+  std::vector<fs::path> dirs;
+  if (const char* env = std::getenv("SKATE_DATA_PATH")) {
+    std::stringstream ss(env);
+    std::string d;
+    while (std::getline(ss, d, ':')) {
+      if (!d.empty()) dirs.emplace_back(d);
+    }
+  }
+  std::error_code ec;
+  const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
+  if (!ec) {
+    dirs.push_back(exe.parent_path().parent_path() / "data");
+    dirs.push_back(exe.parent_path().parent_path() / "share" / "skate" / "data");
+  }
+  *searched = fs::path(beside).parent_path().string();
+  for (const fs::path& d : dirs) {
+    const fs::path candidate = d / path;
+    if (fs::exists(candidate)) return candidate.lexically_normal().string();
+    *searched += ", " + d.lexically_normal().string();
+  }
+  return beside;
+}
+
 void ReadSolver(const std::string& file, const tinyxml2::XMLElement& e, SolverSettings* s) {
   xml::CheckAttributes(
       file, e, {"iterations", "contact_erp", "joint_erp", "friction_erp", "cfm", "warmstart"});
@@ -228,19 +259,30 @@ WorldDescription ParseWorldElement(const std::string& file, const tinyxml2::XMLE
       xml::CheckAttributes(file, *e, {"file", "mode", "floor", "friction"});
       OctomapTerrain o;
       o.line = e->GetLineNum();
-      o.file = Resolve(file, xml::RequiredString(file, *e, "file"));
+      std::string searched;
+      o.file = FindMapFile(file, xml::RequiredString(file, *e, "file"), &searched);
       const std::string mode = xml::OptionalString(*e, "mode", "heightfield");
       if (mode == "heightfield") {
         o.mode = OctomapTerrain::Mode::kHeightfield;
       } else if (mode == "boxes") {
         o.mode = OctomapTerrain::Mode::kBoxes;
+      } else if (mode == "columns") {
+        o.mode = OctomapTerrain::Mode::kColumns;
       } else {
-        xml::Fail(file, *e, "attribute 'mode': expected heightfield or boxes, got '" + mode + "'");
+        xml::Fail(file, *e,
+                  "attribute 'mode': expected heightfield, columns or boxes, got '" + mode + "'");
       }
       if (e->Attribute("floor") != nullptr)
         o.floor = xml::RequiredDouble(file, *e, "floor", -1e4, 1e4);
       o.friction = Friction(file, *e);
-      if (!fs::exists(o.file)) xml::Fail(file, *e, "OctoMap file '" + o.file + "' does not exist");
+      if (!fs::exists(o.file)) {
+        const std::string given = xml::RequiredString(file, *e, "file");
+        xml::Fail(file, *e,
+                  searched.empty() ? "OctoMap file '" + o.file + "' does not exist"
+                                   : "OctoMap file '" + given + "' not found in " + searched +
+                                         " (the build writes the shipped maps to <build>/data; "
+                                         "SKATE_DATA_PATH adds folders)");
+      }
       w.octomaps.push_back(o);
     }
   }

@@ -427,7 +427,7 @@ TEST_P(OctomapMode, RobotStandsWhereTheVoxelsAre) {
   EXPECT_LT(heights[0], 0.53);
 }
 
-INSTANTIATE_TEST_SUITE_P(Modes, OctomapMode, ::testing::Values("heightfield", "boxes"));
+INSTANTIATE_TEST_SUITE_P(Modes, OctomapMode, ::testing::Values("heightfield", "columns", "boxes"));
 
 TEST(Heightfield, OctomapColumnsBecomeHeights) {
   const HeightfieldTerrain hf = OctomapToHeightfield(WriteTestOctomap(), std::nan(""));

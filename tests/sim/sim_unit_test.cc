@@ -94,6 +94,12 @@ TEST(WorldDescription, StrictErrorsNameFileAndLine) {
       "<skate_world name=\"w\" format=\"1\">\n  <octomap "
       "file=\"/no/such/map.bt\"/>\n</skate_world>",
       "does not exist", 2);
+  // A relative map is looked for beside the world, then on SKATE_DATA_PATH and in the data
+  // folders of the build or install: every folder tried is named.
+  ExpectConfigError(
+      "<skate_world name=\"w\" format=\"1\">\n  <octomap "
+      "file=\"no_such_map.bt\"/>\n</skate_world>",
+      "not found in", 2);
   ExpectConfigError(
       "<skate_world name=\"w\" format=\"1\">\n  <ground>\n    <x/>\n  </ground>\n</skate_world>",
       "unknown element", 3);

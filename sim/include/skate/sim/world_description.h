@@ -20,12 +20,16 @@
 //         heights row by row (rows along y, columns along x), z of each grid point
 //     <octomap file="terrain.bt" mode="heightfield" floor="-0.1" friction="0.8"/>
 //         occupied voxels of an OctoMap .bt; mode heightfield (2.5D: the top of the highest
-//         occupied voxel in each column; best for wheels) or boxes (one box per voxel)
+//         occupied voxel in each column), columns (the same 2.5D surface as boxes, one per
+//         rectangle of equal height: edges only where the ground steps; best for small wheels)
+//         or boxes (one box per voxel)
 //   </skate_world>
 //
-// Relative file names resolve against the world file's directory. Any number of terrain
-// elements may be combined. Frozen defaults (regression worlds use them): floor μ 0.8,
-// g = 9.81 m/s², 50 solver iterations.
+// Relative file names resolve against the world file's directory; an OctoMap not found there
+// is looked for in each folder of SKATE_DATA_PATH, then in <exe>/../data (the build tree, where
+// the build writes the shipped maps) and <exe>/../share/skate/data (an install). Any number of
+// terrain elements may be combined. Frozen defaults (regression worlds use them): floor μ 0.8, g
+// = 9.81 m/s², 50 solver iterations.
 
 #include <limits>
 #include <string>
@@ -77,7 +81,7 @@ struct HeightfieldTerrain {
 };
 
 struct OctomapTerrain {
-  enum class Mode { kHeightfield, kBoxes };
+  enum class Mode { kHeightfield, kColumns, kBoxes };
   std::string file;  // absolute
   Mode mode{Mode::kHeightfield};
   // Height of columns with no occupied voxel; NaN = the bottom of the lowest occupied voxel.

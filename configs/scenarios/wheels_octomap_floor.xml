@@ -1,0 +1,32 @@
+<?xml version="1.0"?>
+<!-- The default skating scenario on terrain loaded from an OctoMap (.bt): a mapped floor, the
+     simulator's heightfield built from the map's occupied voxels. -->
+<skate_scenario name="wheels_octomap_floor" format="1">
+  <robot config="../robots/anymal_b_wheels.xml"/>
+  <world file="../worlds/mapped_floor.xml"/>
+  <run duration="20" seed="1"/>
+  <commands>
+    <at t="0" mode="stand"/>
+    <at t="1" forward="0.35" mode="skate_forward"/>
+  </commands>
+  <criteria>
+    <criterion name="min_straight_distance" value="5"/>
+    <criterion name="min_mean_speed" value="0.30"/>
+    <criterion name="max_lateral_drift" value="0.3"/>
+    <criterion name="max_height_deviation" value="0.08"/>
+    <criterion name="max_roll_pitch" value="0.25"/>
+    <criterion name="max_non_skate_contact_force" value="5"/>
+    <criterion name="min_front_wheel_contact" value="0.95"/>
+    <criterion name="max_wheel_speed_error" value="0.10"/>
+    <criterion name="max_claw_contact_outside_push" value="0.01"/>
+    <criterion name="min_push_alternation" value="1"/>
+    <criterion name="min_com_shift_before_push" value="0.01"/>
+    <criterion name="max_lateral_tracking_rms" value="0.02"/>
+    <criterion name="max_height_tracking_rms" value="0.01"/>
+    <criterion name="max_estimator_roll_pitch_rms" value="0.02"/>
+    <criterion name="max_estimator_lateral_velocity_rms" value="0.05"/>
+    <criterion name="max_estimator_vertical_velocity_rms" value="0.05"/>
+    <criterion name="max_velocity_clamp_bound" value="0"/>
+    <criterion name="max_ground_truth_readers" value="0"/>
+  </criteria>
+</skate_scenario>
