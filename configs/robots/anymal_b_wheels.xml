@@ -15,9 +15,11 @@
     <param name="rolling_resistance" value="0.015"/>
     <param name="mu_lateral" value="0.5"/>
     <param name="mu_push" value="0.6"/>
-    <!-- Claws at both ends: the hind legs push onto the toe claws skating forward, the front
-         legs onto the heel claws skating backward. -->
+    <!-- Mirrored claws: a toe claw on the hind skates (they push skating forward), a heel claw
+         on the front ones (skating backward); so neither end of a skate catches the ground
+         where its slope changes (the ramp). -->
     <param name="heel_claw_position" value="-0.07 0 -0.02"/>
+    <param name="claw_ends" value="mirrored"/>
   </skate>
   <estimator class="skate::EkfEstimator"/>
   <planner class="skate::SkatingPlanner">

@@ -1,25 +1,21 @@
 <?xml version="1.0"?>
-<!-- The paper's two ways of turning on passive wheels (Sec. VI, Fig. 6). First a small
-     curvature by yawing the torso while gliding (0.1 rad/s at 0.3 m/s): a skate cannot slide
-     sideways and its yaw is the torso's, so the torso turns about the front skates' contacts
-     and each hind skate is set down ahead of the drift the turn gives it. Then, standing, a
-     large one by stepping the skates around (0.3 rad per cycle) until the heading has changed
-     by more than 90°. EKF and seeded IMU noise. -->
+<!-- The paper's small-curvature turn on passive wheels (Sec. VI, Fig. 6): yawing the torso
+     while gliding, 0.1 rad/s at 0.3 m/s (radius 3 m). A skate cannot slide sideways and its yaw
+     is the torso's, so the torso turns about the front skates' contacts (it crabs sideways) and
+     each hind skate is set down ahead of the drift the turn gives it. The large curvature, by
+     stepping, is wheels_step_turn. EKF and seeded IMU noise. -->
 <skate_scenario name="wheels_turn" format="1">
   <robot config="../robots/anymal_b_wheels.xml"/>
   <world file="../worlds/flat.xml"/>
-  <run duration="44" seed="1"/>
+  <run duration="16" seed="1"/>
   <commands>
     <at t="0" mode="stand"/>
     <at t="1" forward="0.3" yaw_rate="0.1" mode="skate_forward"/>
-    <at t="11" mode="stand"/>
-    <at t="16" yaw_rate="0.3" mode="stand"/>
-    <at t="40" mode="stand"/>
+    <at t="14" mode="stand"/>
   </commands>
   <criteria>
     <criterion name="max_yaw_tracking_rms" value="0.1"/>
-    <criterion name="min_step_turn_heading_change" value="1.5708"/>
-    <criterion name="min_final_heading_change" value="2.3"/>
+    <criterion name="min_final_heading_change" value="1.0"/>
     <criterion name="max_height_deviation" value="0.08"/>
     <criterion name="max_roll_pitch" value="0.25"/>
     <criterion name="max_non_skate_contact_force" value="5"/>

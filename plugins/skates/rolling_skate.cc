@@ -53,7 +53,21 @@ void RollingSkate::ConfigureCommon(const ParameterReader& params, const SkatePri
     heel.name = "heel_claw";
     p_FH_F_ = GetVector3(params, "heel_claw_position", Eigen::Vector3d::Zero());
     heel.X_FP.translation() = p_FH_F_;
+    // all: both claws on every skate; mirrored: the toe claw on the hind skates (they push
+    // skating forward), the heel claw on the front ones (skating backward), so neither end of
+    // a skate catches the ground when the ground's slope changes under it.
+    const std::string ends = params.GetString("claw_ends", "all");
+    if (ends == "mirrored") {
+      geometry_.primitives.back().end = -1;
+      heel.end = +1;
+    } else if (ends != "all") {
+      throw ConfigError(params.file(), params.line(), params.owner(),
+                        "param claw_ends: expected all or mirrored, got '" + ends + "'");
+    }
     geometry_.primitives.push_back(heel);
+  } else if (params.Has("claw_ends")) {
+    throw ConfigError(params.file(), params.line(), params.owner(),
+                      "param claw_ends needs a heel_claw_position");
   }
 
   SkatePrimitive mount;

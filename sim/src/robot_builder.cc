@@ -310,9 +310,21 @@ BuiltRobot BuildRobot(const RobotModel& model, const SimRobotDescription& robot,
     out.colliders.push_back(std::move(collider));
     out.shapes.push_back(std::move(compounds[k]));
   }
+  // Front legs: nominal foot ahead of the base origin (for primitives on one end only).
+  std::vector<int> leg_end(static_cast<size_t>(model.num_legs()), 0);
+  {
+    RobotData data = model.MakeData();
+    model.UpdateKinematics(Eigen::Isometry3d::Identity(), model.NominalJointPositions(), &data);
+    for (int l = 0; l < model.num_legs(); ++l) {
+      const double x = model.FramePose(data, model.legs()[l].foot_frame).translation().x();
+      leg_end[static_cast<size_t>(l)] = x > 0.0 ? 1 : -1;
+    }
+  }
   for (size_t s = 0; s < out.skate_links.size(); ++s) {
     SkateLink& sl = out.skate_links[s];
     const SkatePrimitive& p = robot.skate.primitives[sl.primitive];
+    // Not on this leg's end: the link stays (every leg has the same links), without collider.
+    if (p.end != 0 && p.end != leg_end[static_cast<size_t>(sl.leg)]) continue;
     out.shapes.push_back(MakeSkateShape(p));
     auto collider = std::make_unique<btMultiBodyLinkCollider>(&mb, sl.link);
     collider->setCollisionShape(out.shapes.back().get());

@@ -1,7 +1,7 @@
 // Every shipped scenario loads, and none is looser than the checked-in criteria table
 // (configs/pass_criteria.csv): each criterion of the table that applies to the scenario's kind
-// (skating on wheels/blades, walking, turning, or all) must be present with a value at least as
-// strict.
+// (skating on wheels/blades, walking, turning, incline, or all) must be present with a value at
+// least as strict.
 
 #include <gtest/gtest.h>
 
@@ -48,7 +48,7 @@ TEST(ScenarioCriteria, TableIsWellFormed) {
     EXPECT_TRUE(r.criterion.rfind("min_", 0) == 0 || r.criterion.rfind("max_", 0) == 0)
         << r.criterion;
     EXPECT_TRUE(r.applies_to == "all" || r.applies_to == "skating" || r.applies_to == "walking" ||
-                r.applies_to == "turning")
+                r.applies_to == "turning" || r.applies_to == "incline")
         << r.criterion;
   }
 }
@@ -61,9 +61,10 @@ TEST(ScenarioCriteria, NoScenarioIsLooserThanTheTable) {
     ++scenarios;
     const ScenarioConfig s = LoadScenario(entry.path().string());
     const RobotConfig robot = LoadRobotConfig(s.robot_config);
-    // Turning scenarios (named *turn*) stand while they turn: the turning rows instead of the
-    // straight-skating ones.
+    // Turning scenarios (named *turn*) stand while they turn, incline ones (*incline*) roll
+    // downhill faster than commanded: their own rows instead of the straight-skating ones.
     const std::string kind = s.name.find("turn") != std::string::npos       ? "turning"
+                             : s.name.find("incline") != std::string::npos  ? "incline"
                              : robot.skate.class_name == "skate::PointFoot" ? "walking"
                                                                             : "skating";
     for (const TableRow& row : table) {

@@ -236,14 +236,7 @@ RunMetrics ComputeRunMetrics(const RunInfo& info) {
     for (size_t r = 0; r < n; ++r) {
       for (int i = 0; i < legs; ++i) {
         const int phase = phase_at(r, i);
-        bool brake = false;  // both pushers' claws down at once: a brake, not a push
-        for (int j = 0; j < legs && phase == 1; ++j)
-          brake = brake || (j != i && phase_at(r, j) == 1);
-        if (brake) {
-          last_leg = -1;  // the gait starts afresh after a brake
-          have_last = false;
-        }
-        if (phase == 1 && previous[i] != 1 && !brake) {  // a push begins
+        if (phase == 1 && previous[i] != 1) {  // a push begins
           ++pushes;
           if (last_leg >= 0) ++successions;
           if (last_leg >= 0 && last_leg != i) ++alternations;

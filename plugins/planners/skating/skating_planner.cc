@@ -53,9 +53,6 @@ class SkatingPlanner final : public MotionPlanner {
     speed_gain_ = p.GetDouble("speed_gain", speed_gain_, 0.0, 10.0, "s");
     max_speed_ = p.GetDouble("max_speed", 1.0, 0.0, 5.0, "m/s");
     max_yaw_rate_ = p.GetDouble("max_yaw_rate", 0.3, 0.0, 3.0, "rad/s");
-    brake_margin_ = p.GetDouble("brake_margin", brake_margin_, 0.0, 5.0, "m/s");
-    brake_depth_ = p.GetDouble("brake_depth", brake_depth_, 0.0, 0.3, "m");
-    brake_ramp_ = p.GetDouble("brake_ramp", brake_ramp_, 0.05, 2.0, "s");
     // Legs by role: front = the two with the larger x in the nominal stance.
     const std::vector<Eigen::Vector3d> nominal = NominalContactPoints(model, *context.skate);
     double lowest = 0.0;
@@ -146,8 +143,7 @@ class SkatingPlanner final : public MotionPlanner {
       lateral_ = QuinticSegment(y_now_, {0.0, 0.0, 0.0}, 1.0);
       lateral_start_ = t;
     }
-    if (skating && gait_start_ < 0.0 && !step_turn_.active() && !braking_ &&
-        t - brake_release_ >= brake_ramp_) {
+    if (skating && gait_start_ < 0.0 && !step_turn_.active()) {
       gait_start_ = t;
       gait_y0_ = y_now_.x;
     }
@@ -159,28 +155,8 @@ class SkatingPlanner final : public MotionPlanner {
       g.segment_duration = 1.0;
       g.half_cycle_index = -2;  // standing
     }
-    bool new_segment =
+    const bool new_segment =
         g.segment != current_.segment || g.half_cycle_index != current_.half_cycle_index;
-    // Downhill, faster than asked: instead of the next push, both pushers drag their claws
-    // (the only brake a skate has) until the speed is back within half the margin.
-    // Only when every pusher is at its nominal place: a push starting, or a glide.
-    if (skating && !braking_ && brake_margin_ > 0.0 && v_along > v_cmd + brake_margin_ &&
-        ((new_segment && g.segment == GaitSegment::kPush) || g.segment == GaitSegment::kGlide)) {
-      braking_ = true;
-      brake_start_ = t;
-      gait_start_ = -1.0;
-      lateral_ = QuinticSegment(y_now_, {0.0, 0.0, 0.0}, brake_ramp_);
-      lateral_start_ = t;
-      g = GaitPoint{};
-      g.segment = GaitSegment::kGlide;
-      g.segment_duration = 1.0;
-      g.half_cycle_index = -2;
-    }
-    if (braking_ && (v_along < v_cmd + 0.5 * brake_margin_ || !skating)) {
-      braking_ = false;
-      brake_release_ = t;
-    }
-    new_segment = g.segment != current_.segment || g.half_cycle_index != current_.half_cycle_index;
     if (new_segment) BeginSegment(g, v_cmd, v_along, backward, t);
     current_ = g;
     const double ts = t - segment_start_;
@@ -227,20 +203,6 @@ class SkatingPlanner final : public MotionPlanner {
         }
       }
     }
-    if (braking_ || t - brake_release_ < brake_ramp_) {
-      // The pushers' claws down (their feet back along the glide) and held.
-      const SplinePoint b = braking_ ? QuinticSegment({0.0, 0.0, 0.0}, {1.0, 0.0, 0.0}, brake_ramp_)
-                                           .Evaluate(t - brake_start_)
-                                     : QuinticSegment({1.0, 0.0, 0.0}, {0.0, 0.0, 0.0}, brake_ramp_)
-                                           .Evaluate(t - brake_release_);
-      const double direction = backward ? 1.0 : -1.0;
-      for (const int i : backward ? front_ : hind_) {
-        LegReference& leg = plan->legs[i];
-        leg.phase = braking_ ? LegPhase::kPush : LegPhase::kStance;
-        leg.p_BWi_C.x() = nominal_p_BWi_[i].x() + direction * brake_depth_ * b.x;
-        leg.v_BWi_C.x() = direction * brake_depth_ * b.v;
-      }
-    }
     if (active_leg_ >= 0) {
       LegReference& leg = plan->legs[active_leg_];
       leg.phase_progress = std::clamp(ts / g.segment_duration, 0.0, 1.0);
@@ -285,8 +247,6 @@ class SkatingPlanner final : public MotionPlanner {
     segment_start_ = state.time;
     active_leg_ = -1;
     step_turn_.Reset();
-    braking_ = false;
-    brake_start_ = brake_release_ = -1e9;
     initialized_ = true;
   }
 
@@ -365,9 +325,6 @@ class SkatingPlanner final : public MotionPlanner {
   double lean_{0.03}, lean_crossing_{0.3}, swing_height_{0.06}, com_forward_{0.0};
   double push_extra_nominal_{0.0}, push_length_max_{0.16}, speed_gain_{0.3};
   double max_speed_{1.0}, max_yaw_rate_{0.3};
-  double brake_margin_{0.15}, brake_depth_{0.08}, brake_ramp_{0.3};
-  bool braking_{false};
-  double brake_start_{-1e9}, brake_release_{-1e9};
   double height_{0.5};
   Eigen::Vector3d nominal_p_BWi_[4];
   int front_[2] = {0, 1};

@@ -35,6 +35,10 @@ struct SkatePrimitive {
   // Friction scaling along P's x, y, z (a blade glides along x): (1,1,1) = isotropic.
   Eigen::Vector3d anisotropic_friction{Eigen::Vector3d::Ones()};
   double rolling_resistance{0.0};  // wheel rolling-resistance coefficient c_rr (force/normal)
+  // Which legs carry it: 0 every leg, +1 only the front legs (nominal foot x > 0 in B), -1 only
+  // the hind legs. A claw at the toe of the hind skates and at the heel of the front ones is
+  // the mirror image the two skating directions need.
+  int end{0};
 };
 
 struct SkateGeometry {
