@@ -317,18 +317,24 @@ WaitStatus Reader<T>::Wait(T* out, std::chrono::nanoseconds timeout) {
 template <class T>
 WaitStatus Reader<T>::WaitForStep(std::int64_t step, T* out,
                                   std::chrono::nanoseconds timeout) requires Stepped<T> {
-  const auto deadline = internal::Deadline(timeout);
-  for (;;) {
-    const WaitStatus status = impl_->core.WaitNext(&impl_->sample, deadline);
-    if (status != WaitStatus::kOk) return status;
-    const std::int64_t got = impl_->sample.step();
-    if (got < step) {
-      // A repeat of an older step (e.g. a sender that re-published): not the answer.
-      ++impl_->core.stale_dropped;
-      continue;
+  // clang 14 instantiates this member in the explicit instantiations below even for types
+  // that do not satisfy the constraint (fixed in clang 15); `if constexpr` keeps it compiling.
+  if constexpr (Stepped<T>) {
+    const auto deadline = internal::Deadline(timeout);
+    for (;;) {
+      const WaitStatus status = impl_->core.WaitNext(&impl_->sample, deadline);
+      if (status != WaitStatus::kOk) return status;
+      const std::int64_t got = impl_->sample.step();
+      if (got < step) {
+        // A repeat of an older step (e.g. a sender that re-published): not the answer.
+        ++impl_->core.stale_dropped;
+        continue;
+      }
+      if (!FromDds(impl_->sample, out)) return WaitStatus::kRejected;
+      return got == step ? WaitStatus::kOk : WaitStatus::kOutOfOrder;
     }
-    if (!FromDds(impl_->sample, out)) return WaitStatus::kRejected;
-    return got == step ? WaitStatus::kOk : WaitStatus::kOutOfOrder;
+  } else {
+    return WaitStatus::kRejected;
   }
 }
 

@@ -57,7 +57,10 @@ void* CreatePlugin() {
 }
 template <class T>
 void DestroyPlugin(void* object) {
-  delete static_cast<Plugin*>(object);
+  // Deletes as T (the Plugin* came from CreatePlugin<T>): `delete static_cast<Plugin*>(...)`
+  // is not dependent on T, so it is checked here, where Plugin is incomplete (clang:
+  // -Wdelete-incomplete, undefined behaviour if it compiled that way).
+  delete static_cast<T*>(static_cast<Plugin*>(object));
 }
 }  // namespace skate::internal
 
