@@ -18,6 +18,7 @@
 #include "control_loop.h"
 #include "host_log.h"
 #include "loop_timing.h"
+#include "operator_filter.h"
 #include "skate/config/robot_config.h"
 #include "skate/config/scenario_config.h"
 #include "skate/periodic_timer.h"
@@ -89,46 +90,27 @@ void FillRecord(const SensorFrame& s, const ControlLoop& loop, const OperatorCom
   r->compute_time = compute;
 }
 
-// Operator commands over DDS: bounded, non-finite rejected, decaying to a stop when they stop
-// arriving (deadman, in robot time).
+// Operator commands over DDS, through the OperatorFilter (bounds, non-finite rejection,
+// deadman in robot time).
 class OperatorInput {
  public:
   OperatorInput(transport::Participant& participant, const Options& options)
-      : twist_(participant), mode_(participant), options_(options) {}
+      : twist_(participant),
+        mode_(participant),
+        filter_({options.max_speed, options.max_yaw_rate, options.deadman}) {}
   OperatorCommand Update(double time) {
     transport::Twist twist;
-    if (twist_.TakeLatest(&twist)) {
-      OperatorCommand candidate = command_;
-      transport::ApplyTwist(twist, &candidate);
-      if (std::isfinite(candidate.v_forward) && std::isfinite(candidate.v_lateral) &&
-          std::isfinite(candidate.yaw_rate)) {
-        command_.v_forward =
-            std::clamp(candidate.v_forward, -options_.max_speed, options_.max_speed);
-        command_.v_lateral =
-            std::clamp(candidate.v_lateral, -options_.max_speed, options_.max_speed);
-        command_.yaw_rate =
-            std::clamp(candidate.yaw_rate, -options_.max_yaw_rate, options_.max_yaw_rate);
-        last_command_time_ = time;
-      } else {
-        ++rejected_;
-      }
-    }
+    if (twist_.TakeLatest(&twist)) filter_.OnTwist(twist, time);
     transport::ModeRequest request;
-    if (mode_.TakeLatest(&request)) transport::ApplyMode(request, &command_);
-    if (time - last_command_time_ > options_.deadman) {
-      command_.v_forward = command_.v_lateral = command_.yaw_rate = 0.0;
-    }
-    return command_;
+    if (mode_.TakeLatest(&request)) filter_.OnMode(request);
+    return filter_.Update(time);
   }
-  std::uint64_t rejected() const { return rejected_; }
+  std::uint64_t rejected() const { return filter_.rejected(); }
 
  private:
   transport::Reader<transport::Twist> twist_;
   transport::Reader<transport::ModeRequest> mode_;
-  Options options_;
-  OperatorCommand command_;
-  double last_command_time_{-1e9};
-  std::uint64_t rejected_{0};
+  OperatorFilter filter_;
 };
 
 void FillStatus(const ControlLoop& loop, const LoopTiming& timing, transport::ControllerStatus* s) {
