@@ -8,6 +8,8 @@ option(SKATE_BUILD_TESTS "Build the tests" ON)
 option(SKATE_BUILD_BENCHMARKS "Build the benchmarks in bench/" ON)
 option(SKATE_BUILD_TOOLS "Build the skate command-line front end" ON)
 option(SKATE_USE_CCACHE "Use ccache when it is found" ON)
+option(SKATE_SANITIZE "Build with AddressSanitizer and UBSan (cmake/SkateSanitize.cmake)" OFF)
+option(SKATE_FUZZ "Build the libFuzzer targets of tests/fuzz (clang, with SKATE_SANITIZE)" OFF)
 
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -41,6 +43,7 @@ set(CMAKE_BUILD_RPATH_USE_ORIGIN ON)
 list(APPEND CMAKE_MODULE_PATH ${PROJECT_SOURCE_DIR}/cmake)
 include(SkateWarnings)
 include(SkatePlugin)
+include(SkateSanitize)
 
 # ---- dependencies (all Debian packages; scripts/install-deps.sh installs them) -------------
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
