@@ -1,0 +1,123 @@
+// libFuzzer target: skate-host's operator command handling (core/host/operator_filter.h), fed
+// the DDS samples an operator can send (rt/cmd_vel Twist_, skate/mode_request) through the
+// transport's mappings, interleaved with the host's ticks at arbitrary robot times.
+//
+// The input is a sequence of records; the first byte of each picks its kind:
+//   0: a Twist_ (6 doubles, raw bits: NaN, ±inf, huge) taken at the current time
+//   1: a SkateModeRequest (mode byte, seq)
+//   2: robot time advances by a double (raw bits: negative, NaN, huge)
+//   3: a tick
+// After every record the host ticks and its command is checked against a model of the rules:
+// velocities finite and within the limits, mode valid, and the velocities those of the newest
+// accepted twist while it is at most `deadman` old, zero otherwise (older, from the "future"
+// after time went back, or at a non-finite time); once stopped, stopped until a new twist.
+
+#include <algorithm>
+#include <cmath>
+#include <cstddef>
+#include <cstdint>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+
+#include "operator_filter.h"
+#include "skate/transport/mapping.h"
+
+namespace {
+
+class Reader {
+ public:
+  Reader(const std::uint8_t* data, std::size_t size) : data_(data), size_(size) {}
+  bool empty() const { return offset_ >= size_; }
+  template <class T>
+  T Take() {  // zero-filled past the end
+    T value{};
+    const std::size_t n = std::min(sizeof(T), size_ - std::min(offset_, size_));
+    if (n > 0) std::memcpy(&value, data_ + offset_, n);
+    offset_ += sizeof(T);
+    return value;
+  }
+
+ private:
+  const std::uint8_t* data_;
+  std::size_t size_;
+  std::size_t offset_{0};
+};
+
+[[noreturn]] void Fail(const char* what, double time, const skate::OperatorCommand& c) {
+  std::fprintf(stderr, "operator_input_fuzz: %s at t = %g: forward %g lateral %g yaw %g mode %d\n",
+               what, time, c.v_forward, c.v_lateral, c.yaw_rate, static_cast<int>(c.mode));
+  std::abort();
+}
+
+}  // namespace
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+  const skate::host::OperatorLimits limits;  // skate-host's defaults
+  skate::host::OperatorFilter filter(limits);
+  Reader in(data, size);
+  double time = 0.0;
+  // The model.
+  bool have_twist = false, stopped = true;
+  double twist_time = 0.0;
+  skate::OperatorCommand expected;
+  int records = 0;
+  while (!in.empty() && ++records <= 256) {
+    const std::uint8_t kind = in.Take<std::uint8_t>() % 4;
+    if (kind == 0) {
+      geometry_msgs::msg::dds_::Twist_ sample;
+      sample.linear().x(in.Take<double>());
+      sample.linear().y(in.Take<double>());
+      sample.linear().z(in.Take<double>());
+      sample.angular().x(in.Take<double>());
+      sample.angular().y(in.Take<double>());
+      sample.angular().z(in.Take<double>());
+      skate::transport::Twist twist;
+      if (!skate::transport::FromDds(sample, &twist)) continue;
+      const bool accepted = filter.OnTwist(twist, time);
+      const bool finite = std::isfinite(sample.linear().x()) &&
+                          std::isfinite(sample.linear().y()) && std::isfinite(sample.angular().z());
+      if (accepted != finite) Fail("a twist's acceptance does not follow its finiteness", time, {});
+      if (accepted) {
+        have_twist = true;
+        stopped = false;
+        twist_time = time;
+        expected.v_forward = std::clamp(sample.linear().x(), -limits.max_speed, limits.max_speed);
+        expected.v_lateral = std::clamp(sample.linear().y(), -limits.max_speed, limits.max_speed);
+        expected.yaw_rate =
+            std::clamp(sample.angular().z(), -limits.max_yaw_rate, limits.max_yaw_rate);
+      }
+    } else if (kind == 1) {
+      skate::msg::SkateModeRequest sample;
+      sample.mode(in.Take<std::uint8_t>());
+      sample.seq(in.Take<std::uint32_t>());
+      skate::transport::ModeRequest request;
+      if (skate::transport::FromDds(sample, &request)) {
+        filter.OnMode(request);
+        expected.mode = request.mode;
+      }
+    } else if (kind == 2) {
+      time += in.Take<double>();
+    }
+    const skate::OperatorCommand c = filter.Update(time);
+    const double age = time - twist_time;
+    if (!have_twist || !(age >= 0.0 && age <= limits.deadman)) stopped = true;
+    if (!std::isfinite(c.v_forward) || !std::isfinite(c.v_lateral) || !std::isfinite(c.yaw_rate)) {
+      Fail("non-finite operator command", time, c);
+    }
+    if (std::abs(c.v_forward) > limits.max_speed || std::abs(c.v_lateral) > limits.max_speed ||
+        std::abs(c.yaw_rate) > limits.max_yaw_rate) {
+      Fail("operator command beyond the limits", time, c);
+    }
+    if (c.mode != expected.mode) Fail("mode is not the newest valid mode request", time, c);
+    if (stopped) {
+      if (c.v_forward != 0.0 || c.v_lateral != 0.0 || c.yaw_rate != 0.0) {
+        Fail("deadman: moving without a fresh twist", time, c);
+      }
+    } else if (c.v_forward != expected.v_forward || c.v_lateral != expected.v_lateral ||
+               c.yaw_rate != expected.yaw_rate) {
+      Fail("the command is not the newest accepted twist, bounded", time, c);
+    }
+  }
+  return 0;
+}
