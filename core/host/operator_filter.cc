@@ -25,7 +25,11 @@ void OperatorFilter::OnMode(const transport::ModeRequest& request) {
 }
 
 OperatorCommand OperatorFilter::Update(double time) {
-  if (time - last_command_time_ > limits_.deadman) {
+  // Stop unless the newest twist is at most `deadman` old. Written so that a non-finite time
+  // and a time before the twist (a restarted simulator starts again at 0) stop too: with
+  // `age > deadman` both compare false and the robot would keep the old velocity forever.
+  const double age = time - last_command_time_;
+  if (!(age >= 0.0 && age <= limits_.deadman)) {
     command_.v_forward = command_.v_lateral = command_.yaw_rate = 0.0;
   }
   return command_;
