@@ -4,6 +4,7 @@
 
 #include <tinyxml2.h>
 #include <algorithm>
+#include <cmath>
 #include <map>
 
 #include "skate/config/config_error.h"
@@ -38,6 +39,40 @@ void AddMass(RobotBody* body, double mass, const Eigen::Vector3d& p_BS,
   body->mass = m_total;
 }
 
+// Physical bounds of a URDF's numbers: beyond them the model's sums overflow (a mass of 1e308
+// on two links is an infinite total mass, a COM of NaN) and the controller would get NaN.
+constexpr double kMaxLength = 1e3;   // m, |origin xyz|
+constexpr double kMaxMass = 1e6;     // kg, per link
+constexpr double kMaxInertia = 1e6;  // kg·m², |I_ij|
+
+bool FiniteBelow(double v, double max) { return std::isfinite(v) && std::abs(v) <= max; }
+
+// Line numbers of <link>/<joint> elements by name, from the tinyxml2 parse: urdfdom has none.
+std::map<std::string, int> ElementLines(const tinyxml2::XMLDocument& doc, const char* element) {
+  std::map<std::string, int> lines;
+  if (const tinyxml2::XMLElement* robot = doc.RootElement()) {
+    for (const tinyxml2::XMLElement* e = robot->FirstChildElement(element); e != nullptr;
+         e = e->NextSiblingElement(element)) {
+      if (const char* name = e->Attribute("name")) lines.emplace(name, e->GetLineNum());
+    }
+  }
+  return lines;
+}
+
+// Throws unless the pose is finite and within kMaxLength.
+void CheckPose(const std::string& file, int line, const std::string& element,
+               const urdf::Pose& pose, const char* what) {
+  const urdf::Vector3& p = pose.position;
+  double x, y, z, w;
+  pose.rotation.getQuaternion(x, y, z, w);
+  if (!FiniteBelow(p.x, kMaxLength) || !FiniteBelow(p.y, kMaxLength) ||
+      !FiniteBelow(p.z, kMaxLength) || !std::isfinite(x + y + z + w)) {
+    throw ConfigError(file, line, element,
+                      std::string(what) + ": expected a finite origin within " +
+                          std::to_string(static_cast<int>(kMaxLength)) + " m");
+  }
+}
+
 struct TempJoint {
   urdf::JointConstSharedPtr urdf;
   int parent_temp_body;  // temp body index of the parent (0 = base)
@@ -48,14 +83,22 @@ struct TempJoint {
 
 RobotModel RobotModel::FromUrdf(const std::string& file, const std::vector<LegConfig>& legs,
                                 const std::vector<FrameMass>& extra_masses) {
-  // tinyxml2 first, for a line number on malformed XML (urdfdom only logs).
+  // tinyxml2 first, for a line number on malformed XML (urdfdom only logs) and the lines of
+  // the links and joints.
+  std::map<std::string, int> link_lines, joint_lines;
   {
     tinyxml2::XMLDocument doc;
     if (doc.LoadFile(file.c_str()) != tinyxml2::XML_SUCCESS) {
       throw ConfigError(file, doc.ErrorLineNum(), "",
                         std::string("cannot read URDF: ") + (doc.ErrorStr() ? doc.ErrorStr() : ""));
     }
+    link_lines = ElementLines(doc, "link");
+    joint_lines = ElementLines(doc, "joint");
   }
+  auto line_of = [](const std::map<std::string, int>& lines, const std::string& name) {
+    const auto it = lines.find(name);
+    return it == lines.end() ? 0 : it->second;
+  };
   const urdf::ModelInterfaceSharedPtr urdf_model = urdf::parseURDFFile(file);
   if (!urdf_model) {
     throw ConfigError(file, 0, "<robot>",
@@ -84,9 +127,27 @@ RobotModel RobotModel::FromUrdf(const std::string& file, const std::vector<LegCo
     stack.pop_back();
     const LinkPlace lp = place.at(link->name);
     if (link->inertial) {
+      const urdf::Inertial& in = *link->inertial;
+      const std::string where = "<link name=\"" + link->name + "\">";
+      const int line = line_of(link_lines, link->name);
+      CheckPose(file, line, where, in.origin, "<inertial>");
+      if (!std::isfinite(in.mass) || in.mass < 0.0 || in.mass > kMaxMass) {
+        throw ConfigError(file, line, where,
+                          "<mass value=\"" + std::to_string(in.mass) + "\">: expected 0 to " +
+                              std::to_string(static_cast<int>(kMaxMass)) + " kg");
+      }
+      for (double v : {in.ixx, in.ixy, in.ixz, in.iyy, in.iyz, in.izz}) {
+        if (!FiniteBelow(v, kMaxInertia)) {
+          throw ConfigError(file, line, where,
+                            "<inertia>: expected finite values within " +
+                                std::to_string(static_cast<int>(kMaxInertia)) + " kg m^2");
+        }
+      }
+      if (in.ixx < 0.0 || in.iyy < 0.0 || in.izz < 0.0) {
+        throw ConfigError(file, line, where, "<inertia>: expected ixx, iyy, izz >= 0");
+      }
       const Eigen::Isometry3d X_BIn = lp.X_BL * ToIsometry(link->inertial->origin);
       Eigen::Matrix3d I;
-      const auto& in = *link->inertial;
       I << in.ixx, in.ixy, in.ixz, in.ixy, in.iyy, in.iyz, in.ixz, in.iyz, in.izz;
       AddMass(&temp_bodies[lp.temp_body], in.mass, X_BIn.translation(),
               X_BIn.linear() * I * X_BIn.linear().transpose());
@@ -94,6 +155,8 @@ RobotModel RobotModel::FromUrdf(const std::string& file, const std::vector<LegCo
     model.frames_.push_back({link->name, lp.temp_body, lp.X_BL});
     for (const urdf::JointSharedPtr& joint : link->child_joints) {
       const urdf::LinkConstSharedPtr child = urdf_model->getLink(joint->child_link_name);
+      CheckPose(file, line_of(joint_lines, joint->name), "<joint name=\"" + joint->name + "\">",
+                joint->parent_to_joint_origin_transform, "<origin>");
       const Eigen::Isometry3d X_BJ = lp.X_BL * ToIsometry(joint->parent_to_joint_origin_transform);
       switch (joint->type) {
         case urdf::Joint::FIXED:
@@ -191,14 +254,24 @@ RobotModel RobotModel::FromUrdf(const std::string& file, const std::vector<LegCo
     joint.X_PJ = tj.X_PJ;
     const auto& a = tj.urdf->axis;
     joint.axis_J = Eigen::Vector3d(a.x, a.y, a.z);
-    if (joint.axis_J.norm() < 1e-9) {
-      throw ConfigError(file, 0, "<joint name=\"" + joint.name + "\">", "axis has zero length");
+    const double axis_norm = joint.axis_J.norm();
+    if (!std::isfinite(axis_norm) || axis_norm < 1e-9) {
+      throw ConfigError(file, line_of(joint_lines, joint.name),
+                        "<joint name=\"" + joint.name + "\">",
+                        "<axis>: expected a finite axis of non-zero length");
     }
     joint.axis_J.normalize();
     if (tj.urdf->limits) {
       if (tj.urdf->type == urdf::Joint::REVOLUTE) {
         joint.lower = tj.urdf->limits->lower;
         joint.upper = tj.urdf->limits->upper;
+        // The HAL's safety layer clamps q_d to [lower, upper]: an empty range is no limit.
+        if (!std::isfinite(joint.lower) || !std::isfinite(joint.upper) ||
+            joint.lower > joint.upper) {
+          throw ConfigError(file, line_of(joint_lines, joint.name),
+                            "<joint name=\"" + joint.name + "\">",
+                            "<limit>: expected finite lower <= upper");
+        }
       }
       joint.effort = tj.urdf->limits->effort;
       joint.velocity = tj.urdf->limits->velocity;
@@ -236,6 +309,9 @@ RobotModel RobotModel::FromUrdf(const std::string& file, const std::vector<LegCo
             R * m.I_S_F * R.transpose());
   }
   for (const RobotBody& b : model.bodies_) model.total_mass_ += b.mass;
+  if (!(model.total_mass_ > 0.0)) {
+    throw ConfigError(file, 0, "<robot>", "the robot has no mass (no <inertial> with a mass > 0)");
+  }
   return model;
 }
 

@@ -319,5 +319,49 @@ TEST_F(BadUrdf, PrismaticJointsAreNotSupported) {
   }
 }
 
+// Numbers urdfdom accepts but no robot has: refused with the line of their element (the
+// URDF fuzz target found the model's totals overflowing to inf and NaN with them).
+TEST_F(BadUrdf, NonPhysicalNumbersAreRefusedWithTheLine) {
+  // One leg "L": a revolute joint from the base to its foot link.
+  auto robot = [](const std::string& base_mass, const std::string& origin,
+                  const std::string& limits) {
+    return "<robot name=\"r\">\n"
+           "<link name=\"base\"><inertial><mass value=\"" +
+           base_mass +
+           "\"/><inertia ixx=\"1\" iyy=\"1\" izz=\"1\" ixy=\"0\" ixz=\"0\" "
+           "iyz=\"0\"/></inertial></link>\n"
+           "<link name=\"foot\"/>\n"
+           "<joint name=\"j\" type=\"revolute\"><parent link=\"base\"/><child link=\"foot\"/>\n"
+           "  <origin xyz=\"" +
+           origin + "\"/><axis xyz=\"1 0 0\"/><limit " + limits +
+           " effort=\"1\" velocity=\"1\"/></joint>\n</robot>\n";
+  };
+  const std::vector<LegConfig> legs = {{"L", "foot", Eigen::VectorXd::Zero(1), 1}};
+  EXPECT_NO_THROW(
+      RobotModel::FromUrdf(Write(robot("1", "0 0 0", "lower=\"-1\" upper=\"1\"")), legs));
+  struct Case {
+    std::string urdf, what;
+    int line;
+  };
+  const std::vector<Case> cases = {
+      {robot("1e308", "0 0 0", "lower=\"-1\" upper=\"1\""), "<link name=\"base\">: <mass", 2},
+      {robot("-1", "0 0 0", "lower=\"-1\" upper=\"1\""), "<link name=\"base\">: <mass", 2},
+      {robot("0", "0 0 0", "lower=\"-1\" upper=\"1\""), "the robot has no mass", 0},
+      {robot("1", "1e308 0 0", "lower=\"-1\" upper=\"1\""),
+       "<joint name=\"j\">: <origin>: expected a finite origin", 4},
+      {robot("1", "0 0 0", "lower=\"1\" upper=\"-1\""),
+       "<joint name=\"j\">: <limit>: expected finite lower <= upper", 4},
+  };
+  for (const Case& c : cases) {
+    try {
+      RobotModel::FromUrdf(Write(c.urdf), legs);
+      ADD_FAILURE() << "accepted:\n" << c.urdf;
+    } catch (const ConfigError& e) {
+      EXPECT_THAT(e.what(), HasSubstr(c.what)) << c.urdf;
+      EXPECT_EQ(e.line(), c.line) << e.what();
+    }
+  }
+}
+
 }  // namespace
 }  // namespace skate
