@@ -45,6 +45,7 @@ struct Options {
   std::optional<double> soft_start;
   bool realtime{false};
   double hold{0.5};
+  bool latch_on_host_lost{false};
   double match_timeout{20.0}, step_timeout{2.0};
   bool quiet{false};
 };
@@ -138,6 +139,7 @@ int Run(const Options& o) {
   SafetyState last_state = SafetyState::kInactive;
   std::uint64_t status_published = 0;
   std::uint64_t command_rejected_by_transport = 0;
+  std::uint64_t host_losses = 0;
   int exit_code = 0;
   std::int64_t k = 0;
   std::int64_t host_lost_step = -1;
@@ -303,8 +305,16 @@ int Run(const Options& o) {
         if (!host_gone && (peer.Lost() || peer.Gone())) {
           host_gone = true;
           hold_left = hold_steps;
+          ++host_losses;
           if (!o.quiet)
-            std::fprintf(stderr, "skate-hal: step %lld: host lost\n", static_cast<long long>(k));
+            std::fprintf(stderr, "skate-hal: step %lld: host lost%s\n", static_cast<long long>(k),
+                         o.latch_on_host_lost ? ": damping latched until an e-stop reset" : "");
+          if (o.latch_on_host_lost) {
+            // Keep owning the robot: damping, latched like an e-stop, so that a restarted
+            // host's commands move nothing until the operator resets it (skate/estop).
+            safety.EngageEStop("host lost");
+            host_gone = false;
+          }
         }
         if (host_gone && --hold_left <= 0) {
           ++k;
@@ -352,7 +362,7 @@ int Run(const Options& o) {
           "{\"steps\": %lld, \"wall_time\": %.3f, \"mode\": \"%s\", \"final_state\": \"%s\", "
           "\"estop_latched\": %s, \"commands_accepted\": %llu, \"commands_rejected\": %llu, "
           "\"commands_rejected_by_transport\": %llu, \"timeouts\": %llu, \"estops\": %llu, "
-          "\"estop_resets\": %llu, \"interventions\": {%s}, \"driver\": %s, "
+          "\"estop_resets\": %llu, \"host_losses\": %llu, \"interventions\": {%s}, \"driver\": %s, "
           "\"status_published\": %llu, \"host_lost_step\": %lld, \"last_command_step\": %lld, "
           "\"last_command_monotonic_ns\": %lld, \"damping_step\": %lld, "
           "\"damping_monotonic_ns\": %lld, \"damping_periods_after_command\": %lld, "
@@ -367,9 +377,9 @@ int Run(const Options& o) {
           static_cast<unsigned long long>(c.commands_rejected),
           static_cast<unsigned long long>(command_rejected_by_transport),
           static_cast<unsigned long long>(c.timeouts), static_cast<unsigned long long>(c.estops),
-          static_cast<unsigned long long>(c.resets), interventions.c_str(), driver_json,
-          static_cast<unsigned long long>(status_published), static_cast<long long>(host_lost_step),
-          static_cast<long long>(timeout.last_command_step),
+          static_cast<unsigned long long>(c.resets), static_cast<unsigned long long>(host_losses),
+          interventions.c_str(), driver_json, static_cast<unsigned long long>(status_published),
+          static_cast<long long>(host_lost_step), static_cast<long long>(timeout.last_command_step),
           static_cast<long long>(timeout.last_command_ns),
           static_cast<long long>(timeout.damping_step), static_cast<long long>(timeout.damping_ns),
           damping_periods, damping_ms_after_command, so.command_timeout_periods, period * 1e3,
@@ -418,10 +428,17 @@ int main(int argc, char** argv) {
   app.add_flag("--realtime", o.realtime, "Own timer, newest samples (default: lockstep)");
   app.add_option("--soft-start", o.soft_start, "Override the config's soft start, s (0: none)");
   app.add_option("--hold", o.hold, "Seconds to hold damping after the host is lost");
+  app.add_flag("--latch-on-host-lost", o.latch_on_host_lost,
+               "Real time: after a lost host keep running, damping latched until an e-stop "
+               "reset (a restarted host is obeyed only after it); default: hold, then exit 3");
   app.add_option("--match-timeout", o.match_timeout, "Seconds to wait for the host");
   app.add_option("--step-timeout", o.step_timeout, "Seconds to wait for one command (lockstep)");
   app.add_flag("-q,--quiet", o.quiet, "No progress on stderr");
   CLI11_PARSE(app, argc, argv);
+  if (o.latch_on_host_lost && !o.realtime) {
+    std::fprintf(stderr, "skate-hal: --latch-on-host-lost needs --realtime\n");
+    return 2;
+  }
   try {
     return skate::hal::Run(o);
   } catch (const std::exception& e) {

@@ -71,8 +71,11 @@ void SafetyLayer::Activate() {
   last_good_.SetDamping(options_.damping_kd);
 }
 
-void SafetyLayer::EngageEStop() {
-  if (!estop_) ++counters_.estops;
+void SafetyLayer::EngageEStop(const char* cause) {
+  if (!estop_) {
+    ++counters_.estops;
+    estop_cause_ = cause != nullptr ? cause : "e-stop";
+  }
   estop_ = true;
 }
 
@@ -168,7 +171,7 @@ const JointCommand& SafetyLayer::Update(const SensorFrame& sensors, const JointC
     Note(intervention::kFault, 9, "fault: %s", fault_reason_);
   } else if (estop_) {
     state_ = SafetyState::kEStop;
-    Note(intervention::kEStop, 10, "e-stop latched: damping until reset");
+    Note(intervention::kEStop, 10, "%s latched: damping until reset", estop_cause_);
   } else if (!have_command_) {
     state_ = SafetyState::kInactive;
   } else if (command_age_ >= options_.command_timeout_periods) {

@@ -325,6 +325,86 @@ TEST(HalPath, KillingTheHostInLockstepDampsAfterTheTimeoutInRobotTime) {
   EXPECT_GT(Number(s, "last_command_step"), 100);
 }
 
+// A host killed and restarted while the HAL runs in real time with --latch-on-host-lost: the
+// HAL latches damping when the host is lost, the restarted host's commands move nothing, and
+// only an e-stop reset (the operator's explicit reactivation) hands the robot back.
+TEST(HalPath, RestartedHostIsObeyedOnlyAfterAnEStopReset) {
+  const std::string report = Report("host_restart");
+  const int port = 17488, domain = 188;
+  ChildProcess emulator({Bin("skate-robot-emulator"), "--scenario", kScenario, "--port",
+                         std::to_string(port), "--realtime", "--duration", "30", "--report", report,
+                         "--quiet", "--idle-timeout", "2"});
+  ChildProcess hal({Bin("skate-hal"), HalConfig(report, port), "--domain", std::to_string(domain),
+                    "--realtime", "--duration", "9", "--latch-on-host-lost", "--report", report,
+                    "--quiet"});
+  auto start_host = [&] {
+    return std::make_unique<ChildProcess>(std::vector<std::string>{
+        Bin("skate-host"), kRobot, "--scenario", kScenario, "--domain", std::to_string(domain),
+        "--realtime", "--duration", "20", "--quiet"});
+  };
+  std::unique_ptr<ChildProcess> host = start_host();
+  transport::ParticipantOptions po;
+  po.domain = domain;
+  po.name = "operator";
+  transport::Participant participant(po);
+  transport::Reader<transport::HalStatus> status(participant);
+  transport::Writer<transport::EStop> estop(participant);
+  std::vector<transport::HalStatus> seen;
+  // Collects statuses until `done` holds for the newest one or `timeout` passes.
+  auto collect_until = [&](auto done, std::chrono::milliseconds timeout) {
+    const auto deadline = std::chrono::steady_clock::now() + timeout;
+    transport::HalStatus s;
+    while (std::chrono::steady_clock::now() < deadline) {
+      if (status.Wait(&s, 20ms) != transport::WaitStatus::kOk) continue;
+      seen.push_back(s);
+      if (done(s)) return true;
+    }
+    return false;
+  };
+  auto reason = [](const transport::HalStatus& s) { return std::string(s.reason.data()); };
+  ASSERT_TRUE(collect_until([](const auto& s) { return s.state == 2; }, 30s))
+      << "the HAL never ran the first host's commands";
+  std::this_thread::sleep_for(1000ms);
+  host->Kill();
+  ASSERT_TRUE(Wait(*host, 5s));
+  ASSERT_TRUE(collect_until(
+      [&](const auto& s) {
+        return s.state == 4 && reason(s).find("host lost latched") != std::string::npos;
+      },
+      5s))
+      << "no host-lost latch";
+  const std::size_t latched_from = seen.size() - 1;
+  const std::int64_t latched_step = seen.back().step;
+  // The restarted host runs and commands for 2 s: the latch holds.
+  host = start_host();
+  collect_until([](const auto&) { return false; }, 2500ms);
+  ASSERT_FALSE(hal.WaitExit(0ms).has_value()) << "the HAL stopped while latched";
+  for (std::size_t i = latched_from; i < seen.size(); ++i) {
+    ASSERT_EQ(seen[i].state, 4) << "step " << seen[i].step << ": " << reason(seen[i]);
+    ASSERT_TRUE(seen[i].estop_latched);
+  }
+  const std::size_t reset_from = seen.size();
+  ASSERT_TRUE(estop.Publish(transport::EStop{1, false}));
+  ASSERT_TRUE(collect_until([](const auto& s) { return s.state == 2; }, 5s))
+      << "the restarted host was not obeyed after the reset";
+  bool soft_start = false;
+  for (std::size_t i = reset_from; i < seen.size(); ++i) soft_start |= seen[i].state == 1;
+  EXPECT_TRUE(soft_start) << "the robot must come back through a soft start";
+  std::printf(
+      "host killed at HAL step ~%lld: latched; %zu statuses while the restarted host "
+      "commanded, all damping; running again at step %lld after the e-stop reset\n",
+      static_cast<long long>(latched_step), reset_from - latched_from,
+      static_cast<long long>(seen.back().step));
+  int h = -1;
+  ASSERT_TRUE(Wait(hal, 20s, &h));
+  EXPECT_EQ(h, 0);
+  const std::string s = ReadFile(report + "/hal_summary.json");
+  EXPECT_EQ(Number(s, "host_losses"), 1) << s;
+  EXPECT_EQ(Number(s, "estops"), 1) << s;
+  EXPECT_EQ(Number(s, "estop_resets"), 1) << s;
+  EXPECT_NE(s.find("\"final_state\": \"running\""), std::string::npos) << s;
+}
+
 // ---- 4 and 5: the test process is the host ---------------------------------------------------
 
 class FakeHost : public ::testing::Test {

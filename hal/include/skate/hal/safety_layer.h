@@ -95,7 +95,10 @@ class SafetyLayer {
   // did. Returns the command to write (sized for the joints, step = sensors.step).
   const JointCommand& Update(const SensorFrame& sensors, const JointCommand* command);
 
-  void EngageEStop();
+  // Latches damping until ResetEStop. `cause` names why in the reason ("e-stop" by the
+  // operator; skate-hal latches "host lost" itself so that a restarted host cannot take the
+  // robot back without an explicit reset).
+  void EngageEStop(const char* cause = "e-stop");
   // Clears a latched e-stop; the next good command starts a soft start. False when not latched.
   bool ResetEStop();
   // A driver/link fault: damping until ClearFault.
@@ -124,6 +127,7 @@ class SafetyLayer {
   SafetyOptions options_;
   SafetyState state_{SafetyState::kInactive};
   bool estop_{false};
+  const char* estop_cause_{"e-stop"};
   bool fault_{false};
   const char* fault_reason_{""};
   bool have_command_{false};
