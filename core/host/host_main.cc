@@ -241,8 +241,12 @@ int Run(const Options& o) {
     for (std::int64_t k = 0; max_ticks < 0 || k < max_ticks; ++k) {
       timer.Wait();
       const auto now = Clock::now();
-      timing.period.Add(std::chrono::duration<double>(now - last).count());
+      const double dt = std::chrono::duration<double>(now - last).count();
       last = now;
+      if (k > 0) {  // the first period starts at the timer's creation, not at a tick
+        timing.period.Add(dt);
+        if (dt > 1.5 * period) ++timing.late;
+      }
       if (lockstep.TakeLatestSensors(&sensors)) {
         have_sensors = true;
         stale = 0;
@@ -272,14 +276,15 @@ int Run(const Options& o) {
       std::fprintf(f,
                    "{\"ticks\": %lld, \"compute_p50_us\": %.2f, \"compute_p99_us\": %.2f, "
                    "\"compute_max_us\": %.2f, \"period_p50_us\": %.2f, \"period_p99_us\": %.2f, "
-                   "\"period_max_us\": %.2f, \"overruns\": %lld, \"log_dropped\": %llu, "
+                   "\"period_max_us\": %.2f, \"overruns\": %lld, \"late_periods\": %lld, "
+                   "\"log_dropped\": %llu, "
                    "\"fault\": \"%s\", \"fault_source\": \"%s\", \"fault_step\": %lld, "
                    "\"operator_rejected\": %llu}\n",
                    static_cast<long long>(timing.compute.count()),
                    timing.compute.Quantile(0.5) * 1e6, timing.compute.Quantile(0.99) * 1e6,
                    timing.compute.max() * 1e6, timing.period.Quantile(0.5) * 1e6,
                    timing.period.Quantile(0.99) * 1e6, timing.period.max() * 1e6,
-                   static_cast<long long>(timing.overruns),
+                   static_cast<long long>(timing.overruns), static_cast<long long>(timing.late),
                    static_cast<unsigned long long>(log ? log->dropped() : 0), loop.fault_reason(),
                    loop.fault_source(), static_cast<long long>(loop.fault_step()),
                    static_cast<unsigned long long>(operator_input.rejected()));

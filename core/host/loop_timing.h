@@ -42,6 +42,8 @@ struct LoopTiming {
   DurationHistogram period;   // wall time between tick starts
   DurationHistogram compute;  // wall time of estimator + planner + controller
   std::int64_t overruns{0};   // ticks whose compute exceeded the control period
+  std::int64_t late{0};       // real time: periods longer than 1.5 control periods (a tick
+                              // missed its deadline)
 };
 
 }  // namespace skate::host
