@@ -93,8 +93,8 @@
       </rtps>
     </participant>
 
-    <!-- LAN over UDP only, no SHM: skate-hal, which must survive a host killed mid-write
-         (Fast DDS 2.9's shared-memory paths throw when a peer dies holding a lock). -->
+    <!-- LAN over UDP only, no SHM: skate-hal and skate-host, which must survive a peer killed
+         mid-write (Fast DDS 2.9's shared-memory paths throw when a peer dies holding a lock). -->
     <participant profile_name="lan_udp_only">
       <rtps>
         <builtin>
@@ -114,8 +114,8 @@
       </rtps>
     </participant>
 
-    <!-- Loopback over UDP only, no SHM: skate-hal (see lan_udp_only) and the benchmark's
-         transport comparison. -->
+    <!-- Loopback over UDP only, no SHM: skate-hal and skate-host (see lan_udp_only), and the
+         benchmark's transport comparison. -->
     <participant profile_name="loopback_udp_only">
       <rtps>
         <builtin>

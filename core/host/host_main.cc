@@ -141,7 +141,12 @@ int Run(const Options& o) {
   const int domain = transport::ResolveDomain(config.dds_domain, o.domain);
   transport::ParticipantOptions po;
   po.domain = domain;
-  po.profile = config.dds_profile;
+  // UDP only, as skate-hal: Fast DDS 2.9's shared-memory paths (SHM transport, data-sharing)
+  // throw "interprocess mutex ... owner died" from their own threads, and so abort this
+  // process, when the simulator or HAL is killed while it holds a segment lock (seen in the
+  // test host.peer_faults.sim_kill). The host must outlive its peer to damp and report.
+  po.profile = config.dds_profile + "_udp_only";
+  po.data_sharing = false;
   po.name = "skate-host";
   transport::Participant participant(po);
   transport::LockstepOptions lo;
