@@ -59,6 +59,35 @@ std::map<std::string, int> ElementLines(const tinyxml2::XMLDocument& doc, const 
   return lines;
 }
 
+// A joint whose child is its own parent, or a link that is the child of two joints, is not a
+// tree: urdfdom links such a model into a cycle of shared pointers and leaks it when it then
+// refuses the file (LeakSanitizer in the URDF fuzz target). Refused here first, with the line.
+void CheckTree(const std::string& file, const tinyxml2::XMLDocument& doc) {
+  const tinyxml2::XMLElement* robot = doc.RootElement();
+  if (robot == nullptr) return;
+  std::map<std::string, std::string> parent_joint;  // child link -> joint
+  for (const tinyxml2::XMLElement* j = robot->FirstChildElement("joint"); j != nullptr;
+       j = j->NextSiblingElement("joint")) {
+    const tinyxml2::XMLElement* parent = j->FirstChildElement("parent");
+    const tinyxml2::XMLElement* child = j->FirstChildElement("child");
+    const char* parent_link = parent ? parent->Attribute("link") : nullptr;
+    const char* child_link = child ? child->Attribute("link") : nullptr;
+    if (parent_link == nullptr || child_link == nullptr) continue;  // urdfdom's to report
+    const std::string name = j->Attribute("name") ? j->Attribute("name") : "";
+    const std::string where = "<joint name=\"" + name + "\">";
+    if (std::string(parent_link) == child_link) {
+      throw ConfigError(file, j->GetLineNum(), where,
+                        std::string("link '") + child_link + "' is its own parent");
+    }
+    const auto [it, inserted] = parent_joint.emplace(child_link, name);
+    if (!inserted) {
+      throw ConfigError(file, j->GetLineNum(), where,
+                        std::string("link '") + child_link + "' is already the child of joint '" +
+                            it->second + "' (a URDF is a tree)");
+    }
+  }
+}
+
 // Throws unless the pose is finite and within kMaxLength.
 void CheckPose(const std::string& file, int line, const std::string& element,
                const urdf::Pose& pose, const char* what) {
@@ -94,6 +123,7 @@ RobotModel RobotModel::FromUrdf(const std::string& file, const std::vector<LegCo
     }
     link_lines = ElementLines(doc, "link");
     joint_lines = ElementLines(doc, "joint");
+    CheckTree(file, doc);
   }
   auto line_of = [](const std::map<std::string, int>& lines, const std::string& name) {
     const auto it = lines.find(name);

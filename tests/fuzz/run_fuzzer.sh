@@ -14,8 +14,11 @@ rm -rf "$work"
 mkdir -p "$work/corpus" "$work/artifacts"
 cp "$seeds"/* "$work/corpus/"
 # The regressions are a read-only second corpus: libFuzzer adds new inputs to the first only.
+# (regressions/<target>/ exists once the target has found something.)
+corpora=("$work/corpus")
+[[ -d $regressions ]] && corpora+=("$regressions")
 "$fuzzer" -max_total_time="$seconds" -error_exitcode=77 -timeout=10 -rss_limit_mb=2048 \
-  -print_final_stats=1 -artifact_prefix="$work/artifacts/" "$work/corpus" "$regressions" \
+  -print_final_stats=1 -artifact_prefix="$work/artifacts/" "${corpora[@]}" \
   >"$work/fuzzer.log" 2>&1
 status=$?
 grep -E '^(#[0-9]+ +DONE|stat::number_of_executed_units|stat::average_exec_per_sec|stat::new_units_added|stat::peak_rss_mb)' \

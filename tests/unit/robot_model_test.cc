@@ -363,5 +363,36 @@ TEST_F(BadUrdf, NonPhysicalNumbersAreRefusedWithTheLine) {
   }
 }
 
+// A joint whose child is its parent, or a link with two parent joints, is refused before
+// urdfdom sees it (urdfdom leaked the cyclic model it built: the URDF fuzz target).
+TEST_F(BadUrdf, NotATreeIsRefusedWithTheLine) {
+  const std::string link =
+      "<link name=\"base\"><inertial><mass value=\"1\"/><inertia ixx=\"1\" "
+      "iyy=\"1\" izz=\"1\" ixy=\"0\" ixz=\"0\" iyz=\"0\"/></inertial></link>\n"
+      "<link name=\"a\"/>\n";
+  auto joint = [](const std::string& name, const std::string& parent, const std::string& child) {
+    return "<joint name=\"" + name + "\" type=\"fixed\"><parent link=\"" + parent +
+           "\"/><child link=\"" + child + "\"/></joint>\n";
+  };
+  try {
+    RobotModel::FromUrdf(Write("<robot name=\"r\">\n" + link + joint("j", "a", "a") + "</robot>\n"),
+                         {});
+    FAIL();
+  } catch (const ConfigError& e) {
+    EXPECT_THAT(e.what(), HasSubstr("<joint name=\"j\">: link 'a' is its own parent"));
+    EXPECT_EQ(e.line(), 4);
+  }
+  try {
+    RobotModel::FromUrdf(Write("<robot name=\"r\">\n" + link + joint("j", "base", "a") +
+                               joint("k", "base", "a") + "</robot>\n"),
+                         {});
+    FAIL();
+  } catch (const ConfigError& e) {
+    EXPECT_THAT(e.what(), HasSubstr("<joint name=\"k\">: link 'a' is already the child of "
+                                    "joint 'j'"));
+    EXPECT_EQ(e.line(), 5);
+  }
+}
+
 }  // namespace
 }  // namespace skate
