@@ -43,7 +43,7 @@ run() {  # run NAME HOST_CPU SIM_CPU
   local sim=$!
   "${host_pin[@]}" "$build/bin/skate-host" "$config" --scenario "$scenario" --realtime \
     --duration "$seconds" --domain "$domain" --report "$out/$name" --quiet 2>"$out/$name.err" ||
-    { cat "$out/$name.err"; echo "host failed in $name" >&2; }
+    { tail -n 3 "$out/$name.err" "$out/$name.sim.err"; echo "host failed in $name" >&2; }
   kill "$sim" 2>/dev/null || true
   wait "$sim" 2>/dev/null || true
   local s="$out/$name/host_summary.json"
