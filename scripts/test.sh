@@ -10,7 +10,9 @@ build_dir=${SKATE_BUILD_DIR:-$top/build}
 export SKATE_BUILD_DIR=$build_dir
 export SKATE_CMAKE_ARGS="-DSKATE_WERROR=ON ${SKATE_CMAKE_ARGS:-}"
 sanitize_dir=${SKATE_SANITIZE_BUILD_DIR:-$top/build-sanitize}
-# ccache hits across clones in other folders (CI's fresh clone) need paths relative to the top.
+# ccache: paths relative to the top in the hash, so that a clone in another folder can share
+# the cache. (With -g ccache also hashes the working directory; CCACHE_NOHASHDIR=1 lifts that,
+# at the price of debug info naming the first clone's folder. Not set here.)
 export CCACHE_BASEDIR=${CCACHE_BASEDIR:-$top}
 
 declare -a phases=()
