@@ -43,6 +43,7 @@ add_subdirectory(cli)
 add_subdirectory(regression)
 add_subdirectory(host)
 add_subdirectory(teleop)
+add_subdirectory(fuzz)
 
 # The installed SDK: relocatable, find_package(Skate) from an out-of-tree plugin project.
 add_test(NAME install.out_of_tree_plugin

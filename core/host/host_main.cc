@@ -152,7 +152,12 @@ int Run(const Options& o) {
   const int domain = transport::ResolveDomain(config.dds_domain, o.domain);
   transport::ParticipantOptions po;
   po.domain = domain;
-  po.profile = config.dds_profile;
+  // UDP only, as skate-hal: Fast DDS 2.9's shared-memory paths (SHM transport, data-sharing)
+  // throw "interprocess mutex ... owner died" from their own threads, and so abort this
+  // process, when the simulator or HAL is killed while it holds a segment lock (seen in the
+  // test host.peer_faults.sim_kill). The host must outlive its peer to damp and report.
+  po.profile = config.dds_profile + "_udp_only";
+  po.data_sharing = false;
   po.name = "skate-host";
   po.security = transport::SecurityFilesIn(transport::ResolveSecurityDir(o.security), "host");
   transport::Participant participant(po);
@@ -255,8 +260,12 @@ int Run(const Options& o) {
     for (std::int64_t k = 0; max_ticks < 0 || k < max_ticks; ++k) {
       timer.Wait();
       const auto now = Clock::now();
-      timing.period.Add(std::chrono::duration<double>(now - last).count());
+      const double dt = std::chrono::duration<double>(now - last).count();
       last = now;
+      if (k > 0) {  // the first period starts at the timer's creation, not at a tick
+        timing.period.Add(dt);
+        if (dt > 1.5 * period) ++timing.late;
+      }
       if (lockstep.TakeLatestSensors(&sensors)) {
         have_sensors = true;
         stale = 0;
@@ -283,25 +292,27 @@ int Run(const Options& o) {
   if (!o.report.empty()) {
     std::FILE* f = std::fopen((o.report + "/host_summary.json").c_str(), "w");
     if (f) {
-      std::fprintf(
-          f,
-          "{\"ticks\": %lld, \"compute_p50_us\": %.2f, \"compute_p99_us\": %.2f, "
-          "\"compute_max_us\": %.2f, \"period_p50_us\": %.2f, \"period_p99_us\": %.2f, "
-          "\"period_max_us\": %.2f, \"overruns\": %lld, \"log_dropped\": %llu, "
-          "\"fault\": \"%s\", \"fault_source\": \"%s\", \"fault_step\": %lld, "
-          "\"operator_rejected\": %llu, \"operator_accepted\": %llu, "
-          "\"operator_deadman_stops\": %llu, \"operator_first_command_time\": %.4f, "
-          "\"operator_first_command_wall_time\": %.6f}\n",
-          static_cast<long long>(timing.compute.count()), timing.compute.Quantile(0.5) * 1e6,
-          timing.compute.Quantile(0.99) * 1e6, timing.compute.max() * 1e6,
-          timing.period.Quantile(0.5) * 1e6, timing.period.Quantile(0.99) * 1e6,
-          timing.period.max() * 1e6, static_cast<long long>(timing.overruns),
-          static_cast<unsigned long long>(log ? log->dropped() : 0), loop.fault_reason(),
-          loop.fault_source(), static_cast<long long>(loop.fault_step()),
-          static_cast<unsigned long long>(operator_input.filter().rejected()),
-          static_cast<unsigned long long>(operator_input.filter().accepted()),
-          static_cast<unsigned long long>(operator_input.filter().deadman_stops()),
-          operator_input.filter().first_command_time(), operator_input.first_command_wall_time());
+      std::fprintf(f,
+                   "{\"ticks\": %lld, \"compute_p50_us\": %.2f, \"compute_p99_us\": %.2f, "
+                   "\"compute_max_us\": %.2f, \"period_p50_us\": %.2f, \"period_p99_us\": %.2f, "
+                   "\"period_max_us\": %.2f, \"overruns\": %lld, \"late_periods\": %lld, "
+                   "\"log_dropped\": %llu, "
+                   "\"fault\": \"%s\", \"fault_source\": \"%s\", \"fault_step\": %lld, "
+                   "\"operator_rejected\": %llu, \"operator_accepted\": %llu, "
+                   "\"operator_deadman_stops\": %llu, \"operator_first_command_time\": %.4f, "
+                   "\"operator_first_command_wall_time\": %.6f}\n",
+                   static_cast<long long>(timing.compute.count()),
+                   timing.compute.Quantile(0.5) * 1e6, timing.compute.Quantile(0.99) * 1e6,
+                   timing.compute.max() * 1e6, timing.period.Quantile(0.5) * 1e6,
+                   timing.period.Quantile(0.99) * 1e6, timing.period.max() * 1e6,
+                   static_cast<long long>(timing.overruns), static_cast<long long>(timing.late),
+                   static_cast<unsigned long long>(log ? log->dropped() : 0), loop.fault_reason(),
+                   loop.fault_source(), static_cast<long long>(loop.fault_step()),
+                   static_cast<unsigned long long>(operator_input.filter().rejected()),
+                   static_cast<unsigned long long>(operator_input.filter().accepted()),
+                   static_cast<unsigned long long>(operator_input.filter().deadman_stops()),
+                   operator_input.filter().first_command_time(),
+                   operator_input.first_command_wall_time());
       std::fclose(f);
     }
   }

@@ -29,7 +29,19 @@ bool OperatorFilter::Receive(double time, double v_forward, double v_lateral, do
 }
 
 const OperatorCommand& OperatorFilter::Update(double time) {
-  if (!expired_ && time - last_command_time_ > limits_.deadman) {
+  // A non-finite robot time is a fault upstream: stop at once.
+  if (!std::isfinite(time)) {
+    if (!expired_) ++deadman_stops_;
+    expired_ = true;
+    target_.v_forward = target_.v_lateral = target_.yaw_rate = 0.0;
+    output_.v_forward = output_.v_lateral = output_.yaw_rate = 0.0;
+    return output_;
+  }
+  // Stop unless the newest command is at most `deadman` old; a time before it (a restarted
+  // simulator starts again at 0) stops too, where `age > deadman` alone would keep the last
+  // velocity forever (found by operator_input_fuzz).
+  const double age = time - last_command_time_;
+  if (!expired_ && !(age >= 0.0 && age <= limits_.deadman)) {
     expired_ = true;
     if (target_.v_forward != 0.0 || target_.v_lateral != 0.0 || target_.yaw_rate != 0.0) {
       ++deadman_stops_;
