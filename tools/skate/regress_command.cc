@@ -155,8 +155,9 @@ void ReadSummary(RegressRun* run) {
   double v = 0;
   run->have_summary = JsonValue(text, "pass", &v);
   run->pass = run->have_summary && v > 0.5;
-  for (const char* key : {"mean_positive_power", "average_speed", "mean_speed", "cot", "fell",
-                          "wall_time", "com_support_margin", "speed_error"}) {
+  for (const char* key :
+       {"mean_positive_power", "average_speed", "mean_speed", "cot", "cot_estimated", "fell",
+        "wall_time", "com_support_margin", "speed_error"}) {
     if (JsonValue(text, key, &v)) run->values[key] = v;
   }
   const size_t f = text.find("\"failed\": [");

@@ -229,7 +229,7 @@ std::vector<std::string> WriteRegressReport(const RegressOptions& o,
     std::ofstream csv(dir + "/runs.csv");
     csv << "scenario,gait,trial,seed,friction_scale,initial_yaw_deg,pass,exit_code,mean_positive_"
            "power,"
-           "average_speed,cot,fell,wall_s,report,failed\n";
+           "average_speed,cot,cot_estimated,fell,wall_s,report,failed\n";
     for (const RegressRun& r : runs) {
       auto value = [&](const char* k) {
         const auto it = r.values.find(k);
@@ -238,8 +238,8 @@ std::vector<std::string> WriteRegressReport(const RegressOptions& o,
       csv << r.scenario << "," << r.gait << "," << r.trial << "," << r.seed << ","
           << r.friction_scale << "," << r.initial_yaw_deg << "," << (r.pass ? 1 : 0) << ","
           << r.exit_code << "," << value("mean_positive_power") << "," << value("average_speed")
-          << "," << value("cot") << "," << value("fell") << "," << r.wall << "," << r.report
-          << ",\"" << r.failed << "\"\n";
+          << "," << value("cot") << "," << value("cot_estimated") << "," << value("fell") << ","
+          << r.wall << "," << r.report << ",\"" << r.failed << "\"\n";
     }
   }
 
@@ -458,8 +458,11 @@ std::vector<std::string> WriteRegressReport(const RegressOptions& o,
                 cot_of("skating") / cot_of("static"), 0.121 / 0.987);
   md << ratio << "\n## Checks\n\n";
   for (const std::string& c : check_lines) md << "- " << c << "\n";
-  md << "\n## Runs\n\n| scenario | trial | seed | variation | pass | power [W] | velocity [m/s] | "
-        "COT [-] | wall [s] | failed |\n|---|---|---|---|---|---|---|---|---|---|\n";
+  md << "\n## Runs\n\nCOT (truth): eq. 5 from the simulator's ground truth at the physics rate; "
+        "COT (host): the same from the host's own sensor frames (control rate) and its "
+        "estimator's displacement.\n\n| scenario | trial | seed | variation | pass | power [W] | "
+        "velocity [m/s] | COT (truth) | COT (host) | wall [s] | failed |\n"
+        "|---|---|---|---|---|---|---|---|---|---|---|\n";
   for (const RegressRun& r : runs) {
     auto value = [&](const char* k, const char* fmt) {
       const auto it = r.values.find(k);
@@ -474,8 +477,8 @@ std::vector<std::string> WriteRegressReport(const RegressOptions& o,
            : r.pass        ? "pass"
                            : "FAIL")
        << " | " << value("mean_positive_power", "%.2f") << " | " << value("average_speed", "%.3f")
-       << " | " << value("cot", "%.3f") << " | " << std::to_string(static_cast<int>(r.wall))
-       << " | " << r.failed << " |\n";
+       << " | " << value("cot", "%.3f") << " | " << value("cot_estimated", "%.3f") << " | "
+       << std::to_string(static_cast<int>(r.wall)) << " | " << r.failed << " |\n";
   }
   md << "\n## Figures\n\n";
   for (const std::string& png : plots) {

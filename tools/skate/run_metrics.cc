@@ -160,6 +160,35 @@ RunMetrics ComputeRunMetrics(const RunInfo& info) {
   v["average_speed"] = t_window > 0 ? net_window / t_window : 0.0;
   v["cot"] = net_window > 0 ? work / (info.total_mass * 9.81 * net_window) : 1e9;
   v["cot_along_path"] = path_window > 0 ? work / (info.total_mass * 9.81 * path_window) : 1e9;
+  // The same from what the host itself knows: its sensor frames' drive torques and joint rates
+  // (control rate) and its estimator's displacement, over the same window.
+  {
+    const CsvTable sensors = CsvTable::Load(info.report_dir + "/sensors.csv");
+    const int s_t = sensors.Column("time");
+    std::vector<int> qd_col, tau_col;
+    for (const std::string& j : info.joints) {
+      qd_col.push_back(sensors.Column("qd_" + j));
+      tau_col.push_back(sensors.Column("tau_" + j));
+    }
+    const double dt = 1.0 / info.control_hz;
+    double work_host = 0.0;
+    for (size_t k = 0; k < sensors.rows(); ++k) {
+      if (sensors.At(k, s_t) < info.window_start) continue;
+      for (size_t j = 0; j < qd_col.size(); ++j) {
+        work_host += std::max(sensors.At(k, tau_col[j]) * sensors.At(k, qd_col[j]), 0.0) * dt;
+      }
+    }
+    const int e_t = est.Column("time"), e_px = est.Column("x");
+    size_t e0 = 0;
+    while (e0 + 1 < est.rows() && est.At(e0, e_t) < info.window_start) ++e0;
+    const size_t e1 = est.rows() - 1;
+    const double d_est = std::hypot(est.At(e1, e_px) - est.At(e0, e_px),
+                                    est.At(e1, e_px + 1) - est.At(e0, e_px + 1));
+    const double t_est = est.At(e1, e_t) - est.At(e0, e_t);
+    v["positive_work_estimated"] = work_host;
+    v["mean_positive_power_estimated"] = t_est > 0 ? work_host / t_est : 0.0;
+    v["cot_estimated"] = d_est > 0 ? work_host / (info.total_mass * 9.81 * d_est) : 1e9;
+  }
   // The heading, unwrapped (turns may exceed π).
   std::vector<double> heading(n);
   heading[0] = heading0;
