@@ -10,9 +10,11 @@ test_plugins=$3
 domain=$4
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
+# The controller element, self-closing or with parameters, becomes the failing one.
 sed -e "s|<urdf file=\"anymal_b.urdf\"/>|<urdf file=\"$source_dir/configs/robots/anymal_b.urdf\"/>|" \
-    -e 's|  <controller class="skate::VmcController"/>|  <controller class="test::FailingController" library="'"$test_plugins"'/libskate_test_failing.so">\n    <param name="fail_after_ticks" value="200"/>\n  </controller>|' \
-    "$source_dir/configs/robots/anymal_b_wheels.xml" >"$work/failing.xml"
+    "$source_dir/configs/robots/anymal_b_wheels.xml" |
+  perl -0pe 's{  <controller class="skate::VmcController"(?:/>|>.*?</controller>)}{  <controller class="test::FailingController" library="'"$test_plugins"'/libskate_test_failing.so">\n    <param name="fail_after_ticks" value="200"/>\n  </controller>}s' \
+    >"$work/failing.xml"
 grep -q "test::FailingController" "$work/failing.xml"
 
 "$bin/skate-sim" "$work/failing.xml" --duration 2 --domain "$domain" --report "$work/r" --quiet &

@@ -208,7 +208,17 @@ constexpr double kPushStart = 1.0;
 constexpr double kPushDuration = 0.6;
 
 PushResult RunClawPush(const SimOptions& options, double total_time, bool keep_log) {
-  const test::TestRobot t = LoadTestRobot(SourcePath(kWheels));
+  // The shipped wheel skate with its toe claw on every leg and no heel claw: this push crouches
+  // 6 cm, which pitches the front skates onto heel claws (the shipped robot's mirrored ones),
+  // and the test is about the toe claw's push alone.
+  const test::TestRobot t = LoadTestRobot(
+      test::WriteRobotConfig("claw_push_wheels",
+                             "  <skate model=\"skate::WheelSkate\">\n"
+                             "    <param name=\"radius\" value=\"0.04\"/>\n"
+                             "    <param name=\"rolling_resistance\" value=\"0.015\"/>\n"
+                             "    <param name=\"mu_lateral\" value=\"0.5\"/>\n"
+                             "    <param name=\"mu_push\" value=\"0.6\"/>\n"
+                             "  </skate>"));
   Simulator sim(t.Description(), WorldDescription::Flat(), options);
   const RobotModel& m = sim.model();
   PushResult r;
@@ -268,10 +278,13 @@ PushResult RunClawPush(const SimOptions& options, double total_time, bool keep_l
         const Eigen::Vector3d tangential = claw.f_I - normal * claw.n_I;
         r.max_claw_friction_ratio = std::max(r.max_claw_friction_ratio, tangential.norm() / normal);
       }
+      // Every other claw of every leg (toe and heel), and the pusher's own heel claw if any.
       for (int l = 0; l < sim.num_legs(); ++l) {
-        if (l == kLH) continue;
-        r.max_other_claw_normal =
-            std::max(r.max_other_claw_normal, gt.legs[l].primitives[kClaw].f_normal);
+        for (size_t p = 0; p < gt.legs[l].primitives.size(); ++p) {
+          const PrimitiveContact& c = gt.legs[l].primitives[p];
+          if (c.kind != SkatePrimitive::Kind::kClaw || (l == kLH && p == kClaw)) continue;
+          r.max_other_claw_normal = std::max(r.max_other_claw_normal, c.f_normal);
+        }
       }
       (void)kWheel;
     }
