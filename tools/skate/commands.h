@@ -19,7 +19,10 @@ struct RunOptions {
   double initial_yaw_deg{0.0};  // the torso's heading at t = 0
   bool quiet{false};
 };
-// Runs a scenario through skate-sim and skate-host over DDS and checks its criteria.
+// Runs a scenario through skate-sim and skate-host over DDS and checks its criteria. Exit 0 all
+// criteria hold, 1 some fail, 2 bad input, 3 the run failed, kExitPeerLost the simulator and
+// the host both lost each other (no result).
+inline constexpr int kExitPeerLost = 5;
 int RunScenario(const RunOptions& options);
 
 struct RegressOptions {

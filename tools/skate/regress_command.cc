@@ -96,6 +96,7 @@ struct Job {
   std::string scenario_file;
   pid_t pid{-1};
   int slot{-1};
+  int retries{0};
   std::chrono::steady_clock::time_point start;
 };
 
@@ -255,6 +256,17 @@ int RunRegress(const RegressOptions& o) {
       running.erase(running.begin() + static_cast<long>(i));
       slot_busy[static_cast<size_t>(job.slot)] = false;
       job.run.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -WTERMSIG(status);
+      // Lost its DDS peer (no result, the physics never failed): once more, said so; the run
+      // is deterministic, so the rerun is the same run.
+      if (job.run.exit_code == kExitPeerLost && job.retries == 0) {
+        std::fprintf(stderr,
+                     "[  /%zu] %-26s trial %d: lost its DDS peer (overloaded?), once more\n", total,
+                     job.run.scenario.c_str(), job.run.trial);
+        job.retries = 1;
+        job.run.note += job.run.note.empty() ? "rerun: peer lost" : "; rerun: peer lost";
+        pending.push_back(job);
+        continue;
+      }
       job.run.wall =
           std::chrono::duration<double>(std::chrono::steady_clock::now() - job.start).count();
       ReadSummary(&job.run);

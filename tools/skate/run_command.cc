@@ -168,6 +168,9 @@ int RunScenario(const RunOptions& o) {
     std::fprintf(stderr,
                  "skate run: %s failed: skate-sim exit %d, skate-host exit %d (logs in %s)\n",
                  scenario.name.c_str(), sim_code, host_code, report.c_str());
+    // Both lost their peer (the DDS liveliness lease expired, e.g. a process starved on an
+    // overloaded machine): no result at all, told apart so that a caller may run it again.
+    if (sim_code == 3 && host_code == 3) return kExitPeerLost;
     if (host_code != 4) return 3;  // 4: the host contained a plugin fault; still report the run
   }
 
