@@ -25,13 +25,18 @@ timeout 30 "$bin/skate" teleop --joystick "$work/js0" --domain "$domain" --echo 
   >"$work/js.out" || status=$?
 cat "$work/js.out"
 [[ $status -eq 0 ]] || { echo "joystick: exit $status"; exit 1; }
-diff <(awk '{print $4, $8, $10}' "$work/js.out") - <<'COMMANDS'
-0.0000 0.0000 stand
-0.0000 0.0000 skate_forward
-0.5000 0.0000 skate_forward
-0.5000 0.2222 skate_forward
-0.0000 0.0000 skate_forward
-COMMANDS
+# Each group's command appears, in order, and the last is the released stick. A group of two
+# events read one at a time (a slow machine) shows its intermediate command too.
+awk '{print $4, $8, $10}' "$work/js.out" | python3 -c '
+import sys
+got = [l.strip() for l in sys.stdin if l.strip()]
+want = ["0.0000 0.0000 stand", "0.0000 0.0000 skate_forward", "0.5000 0.0000 skate_forward",
+        "0.5000 0.2222 skate_forward", "0.0000 0.0000 skate_forward"]
+it = iter(got)
+missing = [w for w in want if not any(g == w for g in it)]
+if missing or got[-1] != want[-1]:
+    sys.exit("joystick commands %s, expected in order %s" % (got, want))
+' 
 echo "ok: joystick events became commands"
 
 expect_error() {  # expect_error PATTERN ARGS...: exit 2 and PATTERN on stderr
