@@ -14,6 +14,13 @@
 
 namespace fs = std::filesystem;
 
+// fs::exists throws on a name the OS refuses (too long, say): a config naming such a file gets
+// the same clear "does not exist" error as any missing file (found by config_loader_fuzz).
+[[maybe_unused]] static bool PathExists(const fs::path& p) {
+  std::error_code ec;
+  return fs::exists(p, ec);
+}
+
 namespace skate {
 namespace internal {
 
@@ -100,7 +107,7 @@ std::vector<std::string> PluginLoader::LibrariesIn(const std::string& directory)
 std::shared_ptr<const internal::PluginLibrary> PluginLoader::Open(const std::string& path_in) {
   const std::string path = Canonical(path_in);
   if (auto it = cache_->libraries.find(path); it != cache_->libraries.end()) return it->second;
-  if (!fs::exists(path)) throw PluginError("plugin library '" + path + "' does not exist");
+  if (!PathExists(path)) throw PluginError("plugin library '" + path + "' does not exist");
   void* handle = dlopen(path.c_str(), RTLD_NOW | RTLD_LOCAL);
   if (handle == nullptr) {
     throw PluginError("cannot load plugin library '" + path + "': " + dlerror());

@@ -12,6 +12,13 @@
 
 namespace fs = std::filesystem;
 
+// fs::exists throws on a name the OS refuses (too long, say): a config naming such a file gets
+// the same clear "does not exist" error as any missing file (found by config_loader_fuzz).
+[[maybe_unused]] static bool PathExists(const fs::path& p) {
+  std::error_code ec;
+  return fs::exists(p, ec);
+}
+
 namespace skate {
 
 std::string PluginConfig::Where() const {
@@ -81,7 +88,7 @@ RobotConfig LoadRobotConfig(const std::string& path) {
   fs::path urdf_path = xml::RequiredString(file, *urdf, "file");
   if (urdf_path.is_relative()) urdf_path = abs.parent_path() / urdf_path;
   config.urdf_file = urdf_path.lexically_normal().string();
-  if (!fs::exists(config.urdf_file)) {
+  if (!PathExists(config.urdf_file)) {
     xml::Fail(file, *urdf, "attribute 'file': no such file '" + config.urdf_file + "'");
   }
 

@@ -10,6 +10,13 @@
 
 namespace fs = std::filesystem;
 
+// fs::exists throws on a name the OS refuses (too long, say): a config naming such a file gets
+// the same clear "does not exist" error as any missing file (found by config_loader_fuzz).
+[[maybe_unused]] static bool PathExists(const fs::path& p) {
+  std::error_code ec;
+  return fs::exists(p, ec);
+}
+
 namespace skate {
 
 const char* ToString(SkateMode mode) {
@@ -70,13 +77,13 @@ ScenarioConfig LoadScenario(const std::string& path) {
   const tinyxml2::XMLElement* robot = xml::Child(file, root, "robot", true);
   xml::CheckAttributes(file, *robot, {"config"});
   s.robot_config = Resolve(dir, xml::RequiredString(file, *robot, "config"));
-  if (!fs::exists(s.robot_config)) {
+  if (!PathExists(s.robot_config)) {
     xml::Fail(file, *robot, "attribute 'config': no such file '" + s.robot_config + "'");
   }
   const tinyxml2::XMLElement* world = xml::Child(file, root, "world", true);
   xml::CheckAttributes(file, *world, {"file"});
   s.world_file = Resolve(dir, xml::RequiredString(file, *world, "file"));
-  if (!fs::exists(s.world_file)) {
+  if (!PathExists(s.world_file)) {
     xml::Fail(file, *world, "attribute 'file': no such file '" + s.world_file + "'");
   }
   const tinyxml2::XMLElement* run = xml::Child(file, root, "run", true);

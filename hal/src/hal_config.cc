@@ -9,6 +9,13 @@
 
 namespace fs = std::filesystem;
 
+// fs::exists throws on a name the OS refuses (too long, say): a config naming such a file gets
+// the same clear "does not exist" error as any missing file (found by config_loader_fuzz).
+[[maybe_unused]] static bool PathExists(const fs::path& p) {
+  std::error_code ec;
+  return fs::exists(p, ec);
+}
+
 namespace skate::hal {
 
 HalConfig LoadHalConfig(const std::string& path) {
@@ -32,7 +39,7 @@ HalConfig LoadHalConfig(const std::string& path) {
   fs::path robot_path = xml::RequiredString(file, *robot, "config");
   if (robot_path.is_relative()) robot_path = abs.parent_path() / robot_path;
   config.robot_config = robot_path.lexically_normal().string();
-  if (!fs::exists(config.robot_config)) {
+  if (!PathExists(config.robot_config)) {
     xml::Fail(file, *robot, "attribute 'config': no such file '" + config.robot_config + "'");
   }
 

@@ -14,6 +14,13 @@
 
 namespace fs = std::filesystem;
 
+// fs::exists throws on a name the OS refuses (too long, say): a config naming such a file gets
+// the same clear "does not exist" error as any missing file (found by config_loader_fuzz).
+[[maybe_unused]] static bool PathExists(const fs::path& p) {
+  std::error_code ec;
+  return fs::exists(p, ec);
+}
+
 namespace skate::sim {
 
 WorldDescription WorldDescription::Flat(double friction) {
@@ -122,7 +129,7 @@ std::string Resolve(const std::string& world_file, const std::string& path) {
 std::string FindMapFile(const std::string& world_file, const std::string& path,
                         std::string* searched) {
   const std::string beside = Resolve(world_file, path);
-  if (fs::exists(beside) || fs::path(path).is_absolute()) return beside;
+  if (PathExists(beside) || fs::path(path).is_absolute()) return beside;
   std::vector<fs::path> dirs;
   if (const char* env = std::getenv("SKATE_DATA_PATH")) {
     std::stringstream ss(env);
@@ -140,7 +147,7 @@ std::string FindMapFile(const std::string& world_file, const std::string& path,
   *searched = fs::path(beside).parent_path().string();
   for (const fs::path& d : dirs) {
     const fs::path candidate = d / path;
-    if (fs::exists(candidate)) return candidate.lexically_normal().string();
+    if (PathExists(candidate)) return candidate.lexically_normal().string();
     *searched += ", " + d.lexically_normal().string();
   }
   return beside;
@@ -275,7 +282,7 @@ WorldDescription ParseWorldElement(const std::string& file, const tinyxml2::XMLE
       if (e->Attribute("floor") != nullptr)
         o.floor = xml::RequiredDouble(file, *e, "floor", -1e4, 1e4);
       o.friction = Friction(file, *e);
-      if (!fs::exists(o.file)) {
+      if (!PathExists(o.file)) {
         const std::string given = xml::RequiredString(file, *e, "file");
         xml::Fail(file, *e,
                   searched.empty() ? "OctoMap file '" + o.file + "' does not exist"
