@@ -45,13 +45,25 @@ done
 
 # The sanitizer tree's unit and integration labels. Integration runs one test at a time: ASan
 # slows every process several times, and two multi-process DDS tests side by side on 2 cores
-# starve each other past the 100 ms liveliness lease. The real-time HAL tests are left to the
-# gcc tree: they check 400 Hz deadlines, which sanitized code cannot meet.
+# starve each other past the 100 ms liveliness lease. The real-time HAL tests and the teleop
+# tests that drive a real-time robot are left to the gcc tree: they need 400 Hz deadlines,
+# which sanitized code cannot meet.
 sanitize_tests() {
   local rc=0
   ctest --test-dir "$sanitize_dir" -L '^unit$' -j "$(nproc)" --output-on-failure --timeout 600 || rc=1
-  ctest --test-dir "$sanitize_dir" -L '^integration$' --output-on-failure --timeout 900 \
-    -E '^HalPath\.(RealTimeRun|KillingTheHostInRealTime|RestartedHost)' || rc=1
+  # ASan slows every process several-fold: the 100 ms liveliness lease (the fault detector whose
+  # latency the gcc tree's kill tests measure) becomes 500 ms for the sanitized processes, else
+  # a stall past it ends a healthy lockstep run ("peer lost").
+  local profiles="$sanitize_dir/skate_dds_profiles_sanitize.xml"
+  sed 's|<nanosec>100000000</nanosec>|<nanosec>500000000</nanosec>|' \
+    "$top/configs/dds/skate_dds_profiles.xml" >"$profiles"
+  # The tests that time the lease itself (a killed peer reported within it) keep it.
+  SKATE_DDS_PROFILES=$profiles ctest --test-dir "$sanitize_dir" -L '^integration$' \
+    --output-on-failure --timeout 900 \
+    -E '^(DdsLockstep\.Kill|HalPath\.(RealTimeRun|KillingTheHostInRealTime|RestartedHost)|teleop\.(script_drives_robot|ros2_publisher_drives_host|netns|security)$)' ||
+    rc=1
+  ctest --test-dir "$sanitize_dir" -L '^integration$' -R '^DdsLockstep\.Kill' --output-on-failure \
+    --timeout 900 || rc=1
   return $rc
 }
 
