@@ -10,7 +10,26 @@ namespace skate::plugins::ekf {
 // R = R̂ Exp(δθ).
 namespace {
 constexpr int kP = 0, kV = 3, kTheta = 6, kBa = 9, kBg = 12;
+
+// P ← P − K Lᵀ for n×m K and L (the covariance update K H P with H P = Lᵀ), a column at a
+// time: each column of P less a combination of K's m columns, one vectorised pass (Eigen's
+// general products of these dynamic-size blocks cost more to set up than they compute).
+template <int M>
+void SubtractOuter(const Eigen::Matrix<double, Eigen::Dynamic, M, 0, kMaxState, M>& K,
+                   const Eigen::Matrix<double, Eigen::Dynamic, M, 0, kMaxState, M>& L,
+                   LegOdometryEkf::StateCov* P) {
+  static_assert(M == 1 || M == 3);
+  const int n = static_cast<int>(P->rows());
+  for (int j = 0; j < n; ++j) {
+    if constexpr (M == 1) {
+      P->col(j) -= L(j) * K;
+    } else {
+      P->col(j) -= K.col(0) * L(j, 0) + K.col(1) * L(j, 1) + K.col(2) * L(j, 2);
+    }
+  }
 }
+
+}  // namespace
 
 void LegOdometryEkf::Configure(int num_legs, const EkfNoise& noise, const Eigen::Vector3d& g_I) {
   num_legs_ = num_legs;
@@ -18,7 +37,6 @@ void LegOdometryEkf::Configure(int num_legs, const EkfNoise& noise, const Eigen:
   noise_ = noise;
   g_I_ = g_I;
   P_.setZero(n_, n_);
-  Q_.setZero(n_, n_);
   Reset(Eigen::Vector3d::Zero(), Eigen::Quaterniond::Identity(), nullptr);
 }
 
@@ -86,89 +104,91 @@ void LegOdometryEkf::Predict(const Eigen::Vector3d& f_meas_B, const Eigen::Vecto
   const Eigen::Quaterniond q(R_);
   R_ = q.normalized().toRotationMatrix();
 
-  Q_.setZero();
-  Q_.diagonal().segment<3>(kV).setConstant(noise_.accelerometer * noise_.accelerometer * dt);
-  Q_.diagonal().segment<3>(kTheta).setConstant(noise_.gyro * noise_.gyro * dt);
-  Q_.diagonal().segment<3>(kBa).setConstant(noise_.accelerometer_bias * noise_.accelerometer_bias *
-                                            dt);
-  Q_.diagonal().segment<3>(kBg).setConstant(noise_.gyro_bias * noise_.gyro_bias * dt);
-  for (int i = 0; i < num_legs_; ++i) {
-    Eigen::Matrix3d q_foot;
-    if (!in_contact[i]) {
-      q_foot = Eigen::Matrix3d::Identity() * noise_.foot_swing * noise_.foot_swing * dt;
-    } else {
-      const Eigen::Vector3d& s = glide_I[i];  // zero for a planted foot
-      q_foot = noise_.foot_stance * noise_.foot_stance * dt * Eigen::Matrix3d::Identity() +
-               noise_.foot_glide * noise_.foot_glide * dt * s * s.transpose();
-    }
-    Q_.block<3, 3>(Foot(i), Foot(i)) = q_foot;
-  }
   // P' = F P Fᵀ + Q = F (F P)ᵀ + Q (P symmetric), applying F's changed rows only: the rows of
   // δp, δv, δθ and of each gliding foot.
   auto apply_rows = [&](StateCov& M) {  // M ← F M, in place
     top_ = M.topRows(15);
     M.middleRows<3>(kP) = top_.middleRows<3>(kP) + dt * top_.middleRows<3>(kV);
-    M.middleRows<3>(kV) = top_.middleRows<3>(kV) + A_vtheta * top_.middleRows<3>(kTheta) +
-                          A_vba * top_.middleRows<3>(kBa);
+    // 3×3 by 3×n: coefficient by coefficient (Eigen's general product costs more to set up
+    // for these than it computes).
+    M.middleRows<3>(kV) = top_.middleRows<3>(kV) +
+                          A_vtheta.lazyProduct(top_.middleRows<3>(kTheta)) +
+                          A_vba.lazyProduct(top_.middleRows<3>(kBa));
     M.middleRows<3>(kTheta) =
-        A_thetatheta * top_.middleRows<3>(kTheta) - dt * top_.middleRows<3>(kBg);
+        A_thetatheta.lazyProduct(top_.middleRows<3>(kTheta)) - dt * top_.middleRows<3>(kBg);
     for (int g = 0; g < gliding; ++g) {
       const GlideRows& r = glide_rows_[g];
-      M.middleRows<3>(Foot(r.leg)) +=
-          r.F_v * top_.middleRows<3>(kV) + r.F_theta * top_.middleRows<3>(kTheta);
+      M.middleRows<3>(Foot(r.leg)) += r.F_v.lazyProduct(top_.middleRows<3>(kV)) +
+                                      r.F_theta.lazyProduct(top_.middleRows<3>(kTheta));
     }
   };
   apply_rows(P_);             // F P
   scratch_ = P_.transpose();  // P Fᵀ
   apply_rows(scratch_);       // F P Fᵀ
-  P_ = 0.5 * (scratch_ + scratch_.transpose()) + Q_;
+  // Symmetric again (round-off of the two passes and of the updates since the last tick; the
+  // updates leave it to here), then Q, which is block-diagonal.
+  for (int j = 0; j < n_; ++j) {
+    for (int i = j + 1; i < n_; ++i) P_(i, j) = P_(j, i) = 0.5 * (scratch_(i, j) + scratch_(j, i));
+    P_(j, j) = scratch_(j, j);
+  }
+  P_.diagonal().segment<3>(kV).array() += noise_.accelerometer * noise_.accelerometer * dt;
+  P_.diagonal().segment<3>(kTheta).array() += noise_.gyro * noise_.gyro * dt;
+  P_.diagonal().segment<3>(kBa).array() +=
+      noise_.accelerometer_bias * noise_.accelerometer_bias * dt;
+  P_.diagonal().segment<3>(kBg).array() += noise_.gyro_bias * noise_.gyro_bias * dt;
+  for (int i = 0; i < num_legs_; ++i) {
+    if (!in_contact[i]) {
+      P_.diagonal().segment<3>(Foot(i)).array() += noise_.foot_swing * noise_.foot_swing * dt;
+    } else {
+      const Eigen::Vector3d& s = glide_I[i];  // zero for a planted foot
+      P_.block<3, 3>(Foot(i), Foot(i)).diagonal().array() +=
+          noise_.foot_stance * noise_.foot_stance * dt;
+      P_.block<3, 3>(Foot(i), Foot(i)) +=
+          noise_.foot_glide * noise_.foot_glide * dt * s * s.transpose();
+    }
+  }
 }
 
 void LegOdometryEkf::UpdateContact(int leg, const Eigen::Vector3d& p_BWi_B) {
   const Eigen::Vector3d d_I = feet_[leg] - p_;
   const Eigen::Vector3d predicted_B = R_.transpose() * d_I;
   const Eigen::Vector3d residual = p_BWi_B - predicted_B;
-  // H: ∂/∂δp = -Rᵀ, ∂/∂δθ = [Rᵀ d]×, ∂/∂δp_i = Rᵀ.
-  Eigen::Matrix<double, 3, Eigen::Dynamic, 0, 3, kMaxState> H;
-  H.setZero(3, n_);
-  H.block<3, 3>(0, kP) = -R_.transpose();
-  H.block<3, 3>(0, kTheta) = Skew(predicted_B);
-  H.block<3, 3>(0, Foot(leg)) = R_.transpose();
-  // P Hᵀ from H's three non-zero blocks.
+  // H: ∂/∂δp = -Rᵀ, ∂/∂δθ = [Rᵀ d]×, ∂/∂δp_i = Rᵀ, zero elsewhere.
+  const Eigen::Matrix3d H_p = -R_.transpose();
+  const Eigen::Matrix3d H_theta = Skew(predicted_B);
+  const Eigen::Matrix3d H_foot = R_.transpose();
+  // P Hᵀ from H's three non-zero blocks (n×3 by 3×3: coefficient-wise products, see
+  // SubtractOuter).
   const Eigen::Matrix<double, Eigen::Dynamic, 3, 0, kMaxState, 3> PHt =
-      P_.middleCols<3>(kP) * H.block<3, 3>(0, kP).transpose() +
-      P_.middleCols<3>(kTheta) * H.block<3, 3>(0, kTheta).transpose() +
-      P_.middleCols<3>(Foot(leg)) * H.block<3, 3>(0, Foot(leg)).transpose();
-  Eigen::Matrix3d S = H.block<3, 3>(0, kP) * PHt.middleRows<3>(kP) +
-                      H.block<3, 3>(0, kTheta) * PHt.middleRows<3>(kTheta) +
-                      H.block<3, 3>(0, Foot(leg)) * PHt.middleRows(Foot(leg), 3);
+      P_.middleCols<3>(kP).lazyProduct(H_p.transpose()) +
+      P_.middleCols<3>(kTheta).lazyProduct(H_theta.transpose()) +
+      P_.middleCols<3>(Foot(leg)).lazyProduct(H_foot.transpose());
+  Eigen::Matrix3d S = H_p * PHt.middleRows<3>(kP) + H_theta * PHt.middleRows<3>(kTheta) +
+                      H_foot * PHt.middleRows(Foot(leg), 3);
   S.diagonal().array() += noise_.kinematics * noise_.kinematics;
-  const Eigen::Matrix<double, Eigen::Dynamic, 3, 0, kMaxState, 3> K = PHt * S.inverse();
-  const Eigen::Matrix<double, Eigen::Dynamic, 1, 0, kMaxState, 1> dx = K * residual;
+  const Eigen::Matrix<double, Eigen::Dynamic, 3, 0, kMaxState, 3> K = PHt.lazyProduct(S.inverse());
+  const Eigen::Matrix<double, Eigen::Dynamic, 1, 0, kMaxState, 1> dx = K.lazyProduct(residual);
   p_ += dx.segment<3>(kP);
   v_ += dx.segment<3>(kV);
   R_ = R_ * QuaternionExp(dx.segment<3>(kTheta)).toRotationMatrix();
   b_a_ += dx.segment<3>(kBa);
   b_g_ += dx.segment<3>(kBg);
   for (int i = 0; i < num_legs_; ++i) feet_[i] += dx.segment<3>(Foot(i));
-  P_.noalias() -= K * PHt.transpose();  // K H P, with H P = (P Hᵀ)ᵀ
-  P_ = 0.5 * (P_ + P_.transpose());
+  SubtractOuter(K, PHt, &P_);  // K H P, with H P = (P Hᵀ)ᵀ
 }
 
 void LegOdometryEkf::UpdateGravityDirection(const Eigen::Vector3d& z_B, double sigma) {
   const Eigen::Vector3d predicted_B = R_.transpose() * Eigen::Vector3d::UnitZ();
   const Eigen::Vector3d residual = z_B - predicted_B;
   // R = R̂ Exp(δθ): Rᵀ e_z ≈ R̂ᵀ e_z + [R̂ᵀ e_z]× δθ.
-  Eigen::Matrix<double, 3, Eigen::Dynamic, 0, 3, kMaxState> H;
-  H.setZero(3, n_);
-  H.block<3, 3>(0, kTheta) = Skew(predicted_B);
-  const Eigen::Matrix<double, Eigen::Dynamic, 3, 0, kMaxState, 3> PHt = P_ * H.transpose();
-  Eigen::Matrix3d S = H * PHt;
+  const Eigen::Matrix3d H_theta = Skew(predicted_B);  // H is zero elsewhere
+  const Eigen::Matrix<double, Eigen::Dynamic, 3, 0, kMaxState, 3> PHt =
+      P_.middleCols<3>(kTheta).lazyProduct(H_theta.transpose());
+  Eigen::Matrix3d S = H_theta * PHt.middleRows<3>(kTheta);
   S.diagonal().array() += sigma * sigma;
-  const Eigen::Matrix<double, Eigen::Dynamic, 3, 0, kMaxState, 3> K = PHt * S.inverse();
-  ApplyCorrection(K * residual);
-  P_ -= K * H * P_;
-  P_ = 0.5 * (P_ + P_.transpose());
+  const Eigen::Matrix<double, Eigen::Dynamic, 3, 0, kMaxState, 3> K = PHt.lazyProduct(S.inverse());
+  ApplyCorrection(K.lazyProduct(residual));
+  SubtractOuter(K, PHt, &P_);
 }
 
 void LegOdometryEkf::UpdateAttitude(const Eigen::Matrix3d& R_meas, double sigma_tilt,
@@ -181,21 +201,20 @@ void LegOdometryEkf::UpdateAttitude(const Eigen::Matrix3d& R_meas, double sigma_
                           (sigma_yaw * sigma_yaw - sigma_tilt * sigma_tilt) * z_B * z_B.transpose();
   const Eigen::Matrix<double, Eigen::Dynamic, 3, 0, kMaxState, 3> PHt = P_.middleCols<3>(kTheta);
   const Eigen::Matrix3d S = PHt.middleRows<3>(kTheta) + noise;
-  const Eigen::Matrix<double, Eigen::Dynamic, 3, 0, kMaxState, 3> K = PHt * S.inverse();
-  ApplyCorrection(K * residual);
-  P_.noalias() -= K * PHt.transpose();
-  P_ = 0.5 * (P_ + P_.transpose());
+  const Eigen::Matrix<double, Eigen::Dynamic, 3, 0, kMaxState, 3> K = PHt.lazyProduct(S.inverse());
+  ApplyCorrection(K.lazyProduct(residual));
+  SubtractOuter(K, PHt, &P_);
 }
 
 double LegOdometryEkf::UpdateVelocityAlong(const Eigen::Vector3d& t_I, double z, double sigma) {
   // H = tᵀ on δv.
-  const Eigen::Matrix<double, Eigen::Dynamic, 1, 0, kMaxState, 1> PHt = P_.middleCols<3>(kV) * t_I;
+  const Eigen::Matrix<double, Eigen::Dynamic, 1, 0, kMaxState, 1> PHt =
+      P_.middleCols<3>(kV).lazyProduct(t_I);
   const double S = t_I.dot(PHt.segment<3>(kV)) + sigma * sigma;
   const double residual = z - t_I.dot(v_);
   const Eigen::Matrix<double, Eigen::Dynamic, 1, 0, kMaxState, 1> K = PHt / S;
   ApplyCorrection(K * residual);
-  P_.noalias() -= K * PHt.transpose();
-  P_ = 0.5 * (P_ + P_.transpose());
+  SubtractOuter(K, PHt, &P_);
   return residual * residual / S;
 }
 
@@ -208,14 +227,14 @@ double LegOdometryEkf::UpdateDelayedBodyVelocity(const Eigen::Vector3d& v_B,
   const Eigen::Matrix3d H_v = R_.transpose();
   const Eigen::Matrix3d H_theta = Skew(R_.transpose() * v_);
   const Eigen::Matrix<double, Eigen::Dynamic, 3, 0, kMaxState, 3> PHt =
-      P_.middleCols<3>(kV) * H_v.transpose() + P_.middleCols<3>(kTheta) * H_theta.transpose();
+      P_.middleCols<3>(kV).lazyProduct(H_v.transpose()) +
+      P_.middleCols<3>(kTheta).lazyProduct(H_theta.transpose());
   const Eigen::Matrix3d S =
       H_v * PHt.middleRows<3>(kV) + H_theta * PHt.middleRows<3>(kTheta) + cov_B;
   const Eigen::Matrix3d S_inv = S.inverse();
-  const Eigen::Matrix<double, Eigen::Dynamic, 3, 0, kMaxState, 3> K = PHt * S_inv;
-  ApplyCorrection(K * residual);
-  P_.noalias() -= K * PHt.transpose();
-  P_ = 0.5 * (P_ + P_.transpose());
+  const Eigen::Matrix<double, Eigen::Dynamic, 3, 0, kMaxState, 3> K = PHt.lazyProduct(S_inv);
+  ApplyCorrection(K.lazyProduct(residual));
+  SubtractOuter(K, PHt, &P_);
   return residual.dot(S_inv * residual);
 }
 
@@ -242,7 +261,8 @@ void LegOdometryEkf::ResetContact(int leg, const Eigen::Vector3d& p_BWi_B) {
 }
 
 bool LegOdometryEkf::healthy() const {
-  return p_.allFinite() && v_.allFinite() && R_.allFinite() && P_.allFinite() &&
+  // The diagonal stands for all of P: a non-finite entry reaches it through the next update.
+  return p_.allFinite() && v_.allFinite() && R_.allFinite() && P_.diagonal().allFinite() &&
          (P_.diagonal().array() > -1e-9).all();
 }
 

@@ -83,7 +83,7 @@ class LegOdometryEkf {
   Eigen::Vector3d p_, v_, b_a_, b_g_;
   Eigen::Matrix3d R_;
   Eigen::Vector3d feet_[kMaxLegs];
-  StateCov P_, Q_, scratch_;
+  StateCov P_, scratch_;
   Eigen::Matrix<double, 15, Eigen::Dynamic, 0, 15, kMaxState> top_;
   // A gliding contact's rows of F (Predict).
   struct GlideRows {
