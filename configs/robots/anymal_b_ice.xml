@@ -19,7 +19,7 @@
   <estimator class="skate::EkfEstimator">
     <!-- A blade glides under any along-glide push force: the claw is known to be down from
          the foot's pitch onto its toe, not from the estimated force. -->
-    <param name="claw_by_geometry" value="true"/>
+    <param name="claw_detection" value="geometry"/>
     <param name="imu_yaw_noise" value="0.01"/>
   </estimator>
   <planner class="skate::SkatingPlanner"/>

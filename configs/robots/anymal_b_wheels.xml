@@ -34,6 +34,11 @@
          at 2 m/s that is 0.05 m/s of lateral velocity error (wheels_incline_10deg, seeds 2-3:
          lateral velocity RMS 0.051-0.052 -> 0.009-0.015). -->
     <param name="imu_yaw_noise" value="0.01"/>
+    <!-- A push's claw holds only when the foot has pitched onto it and pushes along the glide:
+         by force alone a claw that missed the ground was taken as planted (wheels_turn without
+         encoders, seed 1: the estimate 0.79 m/s while the robot stood; glide RMS 0.22-0.33 ->
+         0.06 m/s, and seed 5 no longer falls). -->
+    <param name="claw_detection" value="force_and_geometry"/>
   </estimator>
   <planner class="skate::SkatingPlanner">
     <!-- Tuned for the lowest cost of transport that still passes every criterion on seeds 1-5

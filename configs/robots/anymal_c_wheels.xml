@@ -26,6 +26,11 @@
     <param name="wheel_radius_scale" value="1.01"/>
     <!-- The AHRS's yaw drift, as on anymal_b_wheels.xml. -->
     <param name="imu_yaw_noise" value="0.01"/>
+    <!-- A push's claw holds only when the foot has pitched onto it and pushes along the glide:
+         by force alone a claw that missed the ground was taken as planted (wheels_turn without
+         encoders, seed 1: the estimate 0.79 m/s while the robot stood; glide RMS 0.22-0.33 ->
+         0.06 m/s, and seed 5 no longer falls). -->
+    <param name="claw_detection" value="force_and_geometry"/>
   </estimator>
   <planner class="skate::SkatingPlanner">
     <!-- The heavier torso's COM sits slightly right of B: a wider lean keeps it toward the

@@ -44,14 +44,33 @@ class EkfEstimator final : public StateEstimator {
     contact_on_ = p.GetDouble("contact_force_on", 40.0, 0.0, 1e4, "N");
     contact_off_ = p.GetDouble("contact_force_off", 20.0, 0.0, 1e4, "N");
     claw_force_ = p.GetDouble("claw_force", 15.0, 0.0, 1e4, "N");
-    // How a push's claw is known to be on the ground. By force (default): the estimated contact
-    // force along the glide exceeds claw_force. By geometry: the claw's lowest point comes within
-    // claw_contact_height of the glide primitive's (the foot has pitched onto its toe), with
-    // hysteresis up to claw_release_height. On ice the force estimate from the joint torques
-    // shows the commanded push force whether or not the claw holds (a sliding blade carries
-    // none of it; the leg's inertia does), so a claw taken as planted too early drags the
-    // velocity along with the sliding foot.
-    claw_by_geometry_ = p.GetBool("claw_by_geometry", false);
+    // How a push's claw is known to hold the ground (claw_detection). "force": the estimated
+    // contact force along the glide exceeds claw_force. "geometry": the claw's lowest point comes
+    // within claw_contact_height of the glide primitive's (the foot has pitched onto its toe),
+    // with hysteresis up to claw_release_height. "force_and_geometry": both. The force estimate
+    // from the joint torques shows the commanded push force whether or not the claw holds (a
+    // rolling wheel or a sliding blade carries none of it; the leg's inertia does), so by force
+    // alone a push whose claw misses the ground is taken as planted, and the torso's velocity is
+    // dragged along with the foot: 0.5 m/s of error in 50 ms on the wheels' first push of a turn,
+    // with no encoder to contradict it. On ice the force never tells (geometry alone). The
+    // geometry rests on the skate model's claw and glide primitives meeting the ground as
+    // modelled, so it is the robot config's choice; the default is the force alone.
+    const std::string detection = p.GetString("claw_detection", "force");
+    if (detection == "force") {
+      claw_geometry_ = false;
+      claw_force_needed_ = true;
+    } else if (detection == "geometry") {
+      claw_geometry_ = true;
+      claw_force_needed_ = false;
+    } else if (detection == "force_and_geometry") {
+      claw_geometry_ = true;
+      claw_force_needed_ = true;
+    } else {
+      throw ConfigError(p.file(), p.line(), p.owner(),
+                        "parameter 'claw_detection': expected force, geometry or "
+                        "force_and_geometry, got '" +
+                            detection + "'");
+    }
     claw_contact_height_ = p.GetDouble("claw_contact_height", claw_contact_height_, -0.1, 0.1, "m");
     claw_release_height_ = p.GetDouble("claw_release_height", claw_release_height_, -0.1, 0.1, "m");
     // Yaw from the IMU's attitude output (0: off, yaw from the gyro alone). Only its drift is
@@ -132,7 +151,7 @@ class EkfEstimator final : public StateEstimator {
       ContactFrame cf = skate_->ComputeContact(
           X_IF, X_IB.linear(), terrain_, phase == LegPhase::kSwing ? LegPhase::kStance : phase);
       bool claw_down = phase == LegPhase::kPush;
-      if (claw_by_geometry_ && on_skates_ && phase == LegPhase::kPush) {
+      if (claw_geometry_ && on_skates_ && phase == LegPhase::kPush) {
         // The claw's contact point against the glide primitive's, along the normal.
         const ContactFrame glide =
             skate_->ComputeContact(X_IF, X_IB.linear(), terrain_, LegPhase::kStance);
@@ -159,9 +178,9 @@ class EkfEstimator final : public StateEstimator {
       // (it pushes along the glide): a rolling wheel must not be taken for a planted claw.
       const Eigen::Vector3d s_I = cf.R_IT.col(0);
       const bool claw_bitten =
-          claw_down && (claw_by_geometry_ || std::abs(force_I_[i].dot(s_I)) > claw_force_);
+          claw_down && (!claw_force_needed_ || std::abs(force_I_[i].dot(s_I)) > claw_force_);
       // The claw touching down or lifting: the contact moves to another point of the foot.
-      claw_changed_[i] = claw_by_geometry_ && claw_down != claw_down_[i];
+      claw_changed_[i] = claw_geometry_ && claw_down != claw_down_[i];
       claw_down_[i] = claw_down;
       glide_I_[i] = on_skates_ && !claw_bitten ? s_I : Eigen::Vector3d::Zero();
       contact_now_[i] =
@@ -356,7 +375,7 @@ class EkfEstimator final : public StateEstimator {
   double gravity_{9.81};
   double attitude_noise_{0.01};
   double contact_on_{40.0}, contact_off_{20.0}, claw_force_{15.0};
-  bool claw_by_geometry_{false};
+  bool claw_geometry_{false}, claw_force_needed_{true};
   double claw_contact_height_{0.0002}, claw_release_height_{0.0006};
   double yaw_noise_{0.0};
   Eigen::Matrix3d R_imu_offset_{Eigen::Matrix3d::Identity()};
