@@ -31,8 +31,13 @@
     <criterion name="max_ground_truth_readers" value="0"/>
     <criterion name="min_claw_bite_fraction" value="0.9"/>
     <!-- The estimator on passive wheels with encoders (issue: estimator glide). -->
-    <criterion name="max_estimator_glide_velocity_rms" value="0.05"/>
-    <criterion name="max_estimator_distance_error" value="0.02"/>
-    <criterion name="max_host_cot_error" value="0.10"/>
+    <!-- Without wheel encoders (taken off in skate run: leg odometry, the claws' bites and the
+         IMU only): 1.25 x the worst of seeds 1-5 at most (worst 0.081 m/s, 0.1009, 0.0536). -->
+    <criterion name="max_estimator_glide_velocity_rms" value="0.05"
+               without_wheel_encoders="0.1"/>
+    <criterion name="max_estimator_distance_error" value="0.02"
+               without_wheel_encoders="0.12"/>
+    <criterion name="max_host_cot_error" value="0.10"
+               without_wheel_encoders="0.067"/>
   </criteria>
 </skate_scenario>

@@ -126,9 +126,16 @@ ScenarioConfig LoadScenario(const std::string& path) {
     xml::CheckChildren(file, *criteria, {"criterion"});
     for (const tinyxml2::XMLElement* c = criteria->FirstChildElement("criterion"); c != nullptr;
          c = c->NextSiblingElement("criterion")) {
-      xml::CheckAttributes(file, *c, {"name", "value"});
-      s.criteria.push_back({xml::RequiredString(file, *c, "name"),
-                            xml::RequiredDouble(file, *c, "value", -1e9, 1e9), c->GetLineNum()});
+      xml::CheckAttributes(file, *c, {"name", "value", "without_wheel_encoders"});
+      Criterion criterion;
+      criterion.name = xml::RequiredString(file, *c, "name");
+      criterion.value = xml::RequiredDouble(file, *c, "value", -1e9, 1e9);
+      if (c->Attribute("without_wheel_encoders") != nullptr) {
+        criterion.value_without_wheel_encoders =
+            xml::RequiredDouble(file, *c, "without_wheel_encoders", -1e9, 1e9);
+      }
+      criterion.line = c->GetLineNum();
+      s.criteria.push_back(criterion);
     }
   }
   return s;

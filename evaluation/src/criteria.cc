@@ -1,5 +1,6 @@
 #include "skate/evaluation/criteria.h"
 
+#include <cmath>
 #include <cstdio>
 #include <fstream>
 #include <sstream>
@@ -72,11 +73,27 @@ std::vector<CriterionFailure> CheckCriteria(const std::vector<Criterion>& criter
           {c.name, c.name + " cannot be evaluated: the run has no figure '" + metric + "'"});
       continue;
     }
-    const bool ok = is_min ? it->second >= c.value : it->second <= c.value;
+    double bound = c.value;
+    const char* condition = "";
+    if (!std::isnan(c.value_without_wheel_encoders)) {
+      // The bound depends on the run's sensors: a run that does not say cannot be judged.
+      const auto encoders = metrics.values.find("wheel_encoders");
+      if (encoders == metrics.values.end()) {
+        failures.push_back({c.name, c.name +
+                                        " cannot be evaluated: the run does not say whether it had "
+                                        "wheel encoders (figure 'wheel_encoders')"});
+        continue;
+      }
+      if (encoders->second == 0.0) {
+        bound = c.value_without_wheel_encoders;
+        condition = ", without wheel encoders";
+      }
+    }
+    const bool ok = is_min ? it->second >= bound : it->second <= bound;
     if (!ok) {
       char text[256];
-      std::snprintf(text, sizeof text, "%s (%.4g %s %.4g)", c.name.c_str(), it->second,
-                    is_min ? "<" : ">", c.value);
+      std::snprintf(text, sizeof text, "%s (%.4g %s %.4g%s)", c.name.c_str(), it->second,
+                    is_min ? "<" : ">", bound, condition);
       failures.push_back({c.name, text});
     }
   }

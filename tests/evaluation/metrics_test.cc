@@ -272,6 +272,10 @@ TEST(SummaryFigures, TakeTheProcessesSummaries) {
   EXPECT_EQ(m.values.at("real_time_factor"), 3.5);
   EXPECT_EQ(m.values.at("velocity_clamp_bound"), 1.0);
   EXPECT_EQ(m.values.count("ground_truth_readers"), 0u);
+  EXPECT_EQ(m.values.at("wheel_encoders"), 0.0);
+  logs.sim.wheel_encoders = true;
+  SummaryFigures(logs, &m);
+  EXPECT_EQ(m.values.at("wheel_encoders"), 1.0);
 }
 
 TEST(CheckCriteria, BoundsAndACriterionThatCannotBeEvaluated) {
@@ -286,6 +290,28 @@ TEST(CheckCriteria, BoundsAndACriterionThatCannotBeEvaluated) {
   EXPECT_EQ(failures[1].criterion, "max_ground_truth_readers");
   EXPECT_NE(failures[1].text.find("cannot be evaluated"), std::string::npos);
   EXPECT_THROW(CheckCriteria({{"roll_pitch", 1, 3}}, m, "s.xml"), std::invalid_argument);
+}
+
+TEST(CheckCriteria, ABoundForRunsWithoutWheelEncoders) {
+  Metrics m;
+  m.values["estimator_glide_velocity_rms"] = 0.08;
+  const std::vector<Criterion> criteria = {{"max_estimator_glide_velocity_rms", 0.05, 4, 0.10}};
+  m.values["wheel_encoders"] = 1;
+  auto failures = CheckCriteria(criteria, m, "s.xml");
+  ASSERT_EQ(failures.size(), 1u);
+  EXPECT_EQ(failures[0].text, "max_estimator_glide_velocity_rms (0.08 > 0.05)");
+  m.values["wheel_encoders"] = 0;
+  EXPECT_TRUE(CheckCriteria(criteria, m, "s.xml").empty());
+  m.values["estimator_glide_velocity_rms"] = 0.11;
+  failures = CheckCriteria(criteria, m, "s.xml");
+  ASSERT_EQ(failures.size(), 1u);
+  EXPECT_EQ(failures[0].text,
+            "max_estimator_glide_velocity_rms (0.11 > 0.1, without wheel encoders)");
+  // A run that does not say which sensors it had cannot be judged by such a criterion.
+  m.values.erase("wheel_encoders");
+  failures = CheckCriteria(criteria, m, "s.xml");
+  ASSERT_EQ(failures.size(), 1u);
+  EXPECT_NE(failures[0].text.find("cannot be evaluated"), std::string::npos);
 }
 
 TEST(CriteriaTable, TheShippedTableLoads) {

@@ -67,3 +67,15 @@ foreach(scenario wheels_straight trot)
   set_tests_properties(regression.convergence.${scenario} PROPERTIES LABELS regression
                        TIMEOUT 900 RUN_SERIAL TRUE)
 endforeach()
+
+# The wheel scenarios without their wheel encoders, seeds 1-5: every criterion holds, the
+# estimator's with the scenario's `without_wheel_encoders` bounds (in process, two at a time).
+set(SKATE_ENCODER_SCENARIOS wheels_straight wheels_turn wheels_incline_10deg backward_skating
+    anymal_c_wheels_straight wheels_octomap_floor)
+list(TRANSFORM SKATE_ENCODER_SCENARIOS PREPEND ${PROJECT_SOURCE_DIR}/configs/scenarios/)
+list(TRANSFORM SKATE_ENCODER_SCENARIOS APPEND .xml)
+add_test(NAME regression.without_wheel_encoders
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/without_wheel_encoders.sh $<TARGET_FILE:skate>
+                 ${PROJECT_BINARY_DIR}/report/without_wheel_encoders ${SKATE_ENCODER_SCENARIOS})
+set_tests_properties(regression.without_wheel_encoders PROPERTIES LABELS regression TIMEOUT 900
+                     RUN_SERIAL TRUE)

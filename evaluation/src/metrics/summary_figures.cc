@@ -10,6 +10,8 @@ void SummaryFigures(const RunLogs& logs, Metrics* m) {
   m->values["loop_period_p99_us"] = logs.host.period_p99_us;
   m->values["loop_overruns"] = static_cast<double>(logs.host.overruns);
   m->values["real_time_factor"] = logs.sim.real_time_factor;
+  // 1 when the robot carried wheel encoders (criteria may have a bound for runs without).
+  m->values["wheel_encoders"] = logs.sim.wheel_encoders ? 1.0 : 0.0;
   m->values["velocity_clamp_bound"] = logs.sim.velocity_clamp_never_bound ? 0.0 : 1.0;
   // Readers of the ground-truth topic at the end of the run (the host must not be one); absent
   // when the simulator has no such topic, so a criterion on it cannot pass unevaluated.

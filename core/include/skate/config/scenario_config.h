@@ -12,10 +12,13 @@
 //     </commands>
 //     <criteria>
 //       <criterion name="min_distance" value="5"/>          names from configs/pass_criteria.csv
+//       <criterion name="max_estimator_glide_velocity_rms" value="0.05"
+//                  without_wheel_encoders="0.12"/>          the bound when the run has none
 //     </criteria>
 //   </skate_scenario>
 
 #include <cstdint>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -34,6 +37,9 @@ struct Criterion {
   std::string name;
   double value{0.0};
   int line{0};
+  // The bound for a run whose robot has no wheel encoders (taken off, or never declared), when
+  // it differs: what the estimator achieves without them. NaN: `value` holds for both.
+  double value_without_wheel_encoders{std::numeric_limits<double>::quiet_NaN()};
 };
 
 struct ScenarioConfig {

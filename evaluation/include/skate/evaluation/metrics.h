@@ -70,8 +70,8 @@ void WalkingMetrics(const RunLogs& logs, const RunInfo& info, Metrics* m);
 // (stance), work_push, work_swing, J.
 void WorkByPhase(const RunLogs& logs, const RunInfo& info, Metrics* m);
 // From the processes' summaries: loop_compute_p50_us, loop_compute_p99_us, loop_period_p99_us,
-// loop_overruns, real_time_factor, velocity_clamp_bound, ground_truth_readers (only when the
-// simulator has a ground-truth topic).
+// loop_overruns, real_time_factor, wheel_encoders (0/1), velocity_clamp_bound,
+// ground_truth_readers (only when the simulator has a ground-truth topic).
 void SummaryFigures(const RunLogs& logs, Metrics* m);
 
 // Every figure above, plus fell (0/1).
