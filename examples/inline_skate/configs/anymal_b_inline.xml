@@ -14,6 +14,12 @@
   </legs>
   <rates control_hz="400" physics_hz="1200"/>
   <dds domain="0" profile="loopback"/>
+  <!-- A magnet and a Hall sensor on one wheel axle of each skate, as on the built-in wheel
+       skate: without a measure of the glide the estimate drifted enough that this gait fell in
+       three of seeds 1-5 (and passed seed 1 only by skating faster than it believed). -->
+  <sensors>
+    <wheel_encoders counts_per_revolution="16384"/>
+  </sensors>
   <skate model="inline::InlineSkate">
     <param name="wheel_radius" value="0.03"/>
     <param name="wheelbase" value="0.07"/>
