@@ -45,6 +45,10 @@ int main(int argc, char** argv) {
   app.add_option("--deadman", limits.deadman,
                  "Seconds of robot time without an operator command before stopping")
       ->check(CLI::Range(0.05, 10.0));
+  bool own_clock = false;
+  app.add_flag("--own-clock", own_clock,
+               "Real time: tick on the host's own timer with the newest sensors (default: on each "
+               "sensor sample's arrival, the robot being the clock)");
   CLI11_PARSE(app, argc, argv);
 
   return runtime::RunMain("skate-host", [&] {
@@ -61,8 +65,11 @@ int main(int argc, char** argv) {
         cli, config.control_hz, seconds > 0 ? std::llround(seconds * config.control_hz) : -1);
     setup.loop.wait_for_peer = !cli.realtime;  // real time: start, and wait for sensors
     setup.loop.peer_leaving_ends = true;
-    setup.loop.stale_periods =
-        std::max(1, static_cast<int>(std::lround(sensor_timeout * config.control_hz)));
+    setup.loop.paced_by_input = cli.realtime && !own_clock;
+    // A step without sensors lasts pace_timeout periods when paced: the same timeout in seconds.
+    const double step_s =
+        (setup.loop.paced_by_input ? setup.loop.pace_timeout : 1.0) / config.control_hz;
+    setup.loop.stale_periods = std::max(1, static_cast<int>(std::lround(sensor_timeout / step_s)));
     runtime::DdsRobotLink link(
         *participant, runtime::LockstepTimeouts(setup.loop.match_timeout, setup.loop.step_timeout));
     runtime::DdsStatusSink status(*participant);

@@ -73,10 +73,12 @@ int main(int argc, char** argv) {
         std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
     const int exit_code = runtime::RobotExitCode(result);
     if (!cli.report.empty()) {
-      evaluation::WriteSummary(
-          cli.report + "/" + evaluation::SimSummary::kFile,
+      evaluation::SimSummary summary =
           runtime::MakeSimSummary(*simulation, result.steps, wall, link.resends(),
-                                  exit_code == runtime::kExitPeerLost, truth.readers()));
+                                  exit_code == runtime::kExitPeerLost, truth.readers());
+      summary.late_commands = robot.late_commands();
+      summary.max_command_age = robot.max_command_age();
+      evaluation::WriteSummary(cli.report + "/" + evaluation::SimSummary::kFile, summary);
     }
     if (!cli.quiet) {
       const sim::Simulator& sim = *simulation->simulator;

@@ -29,7 +29,9 @@ namespace {
   X(payload_mass)                   \
   X(ideal_sensors)                  \
   X(wheel_encoders)                 \
-  X(odometry_rate_hz)
+  X(odometry_rate_hz)               \
+  X(late_commands)                  \
+  X(max_command_age)
 
 #define SKATE_HOST_SUMMARY_FIELDS(X)  \
   X(ticks)                            \

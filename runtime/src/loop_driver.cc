@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <optional>
+#include <thread>
 
 #include "skate/periodic_timer.h"
 #include "skate/runtime/exit_codes.h"
@@ -194,7 +195,26 @@ LoopResult LoopDriver<In, Out>::Run(Link<In, Out>& link, LoopNode<In, Out>& node
         first = false;
       }
     } else {
-      timer->Wait();
+      if (options_.paced_by_input && hold_left < 0) {
+        const auto deadline =
+            last_start + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(
+                             options_.pace_timeout * options_.period));
+        const auto remaining = std::chrono::duration_cast<std::chrono::nanoseconds>(
+            std::max(deadline - Clock::now(), Clock::duration::zero()));
+        const LinkStatus status = link.Receive(k, &in, remaining);
+        // Later steps than expected are fine in real time; a backlog: the newest message.
+        fresh = status == LinkStatus::kOk || status == LinkStatus::kOutOfOrder;
+        if (status == LinkStatus::kRejected) ++result.rejected;
+        if (fresh) {
+          link.TakeLatest(&in);
+        } else {
+          // A lost or gone peer answers at once: keep the period's pace without it.
+          std::this_thread::sleep_until(deadline);
+        }
+      } else {
+        timer->Wait();
+        fresh = link.TakeLatest(&in);
+      }
       const auto now = Clock::now();
       const double dt = std::chrono::duration<double>(now - last_start).count();
       last_start = now;
@@ -204,7 +224,6 @@ LoopResult LoopDriver<In, Out>::Run(Link<In, Out>& link, LoopNode<In, Out>& node
         if (dt > 1.5 * options_.period) ++timing_.late;
       }
       first = false;
-      fresh = link.TakeLatest(&in);
       if (fresh) {
         have_input = true;
         last_input_k = k;

@@ -49,13 +49,13 @@ ip netns exec "$ns_robot" "${rt_robot[@]}" "$bin/skate-host" "$work/robot_lan.xm
 host=$!
 pids+=("$host")
 sleep 1
-# Ideal sensors and drives in this real-time test, on purpose: it checks the teleop chain. With
-# the seeded latencies (2 + 2 physics steps) plus the real-time path's own up to one control
-# period, the skating VMC is past its delay margin: over UDP between namespaces the robot
-# fell in one local run of five. That margin is an open finding of
-# issue 15 (docs/sensors.md); the lockstep scenarios keep the seeded sensors and drives.
+# The seeded sensors and drives, as every scenario has them. The host ticks on each sensor
+# sample's arrival (skate-host --realtime, the robot being the clock): of 11 200 steps the
+# simulator ran 4-8 with a command that answered older sensors (late_commands in its summary,
+# against 11-97 with the host on its own timer (--own-clock), whose phase to the
+# simulator's clock is left to chance.
 ip netns exec "$ns_robot" "${rt_robot[@]}" "$bin/skate-sim" "$work/robot_lan.xml" --realtime \
-  --ideal-sensors --duration 28 \
+  --duration 28 \
   --domain "$domain" --report "$work" --quiet 2>"$work/sim.err" &
 sim=$!
 pids+=("$sim")
@@ -76,6 +76,8 @@ tail -n 1 "$work/host.err"
 echo "veth into the robot's namespace: $((rx_after - rx_before)) bytes during the session"
 # 20 Hz Twist samples for 17 s plus discovery are well over 50 kB.
 (( rx_after - rx_before > 50000 )) || { echo "too little traffic crossed the veth"; exit 1; }
+late=$(json_number "$work/sim_summary.json" late_commands)
+echo "simulator: $late steps ran with a command that answered older sensors"
 accepted=$(json_number "$work/host_summary.json" operator_accepted)
 echo "host: accepted $accepted"
 ((accepted > 250)) || { echo "the host accepted only $accepted commands"; exit 1; }

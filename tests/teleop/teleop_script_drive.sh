@@ -20,12 +20,12 @@ script=$source_dir/tests/teleop/drive_turn_stop.xml
 host=$!
 pids+=("$host")
 sleep 1
-# Ideal sensors and drives in this real-time test, on purpose: it checks the teleop chain. With
-# the seeded latencies (2 + 2 physics steps) plus the real-time path's own up to one control
-# period, the skating VMC is past its delay margin: one fresh-CI run of this test in three
-# skated 0.95 m in 13 s and was still moving after the stop. That margin is an open finding of
-# issue 15 (docs/sensors.md); the lockstep scenarios keep the seeded sensors and drives.
-"${rt_robot[@]}" "$bin/skate-sim" "$robot" --realtime --ideal-sensors --duration 28 --domain "$domain" \
+# The seeded sensors and drives, as every scenario has them. The host ticks on each sensor
+# sample's arrival (skate-host --realtime, the robot being the clock): of 11 200 steps the
+# simulator ran 4-8 with a command that answered older sensors (late_commands in its summary,
+# against 11-97 with the host on its own timer (--own-clock), whose phase to the
+# simulator's clock is left to chance.
+"${rt_robot[@]}" "$bin/skate-sim" "$robot" --realtime --duration 28 --domain "$domain" \
   --report "$work" --quiet \
   2>"$work/sim.err" &
 sim=$!
@@ -51,6 +51,8 @@ diff <(awk '{print $4, $8, $10}' "$work/teleop.out") - <<'COMMANDS'
 0.0000 0.0000 stand
 COMMANDS
 # The host took them (rt/cmd_vel at 20 Hz for 17 s: ~340) and rejected none.
+late=$(json_number "$work/sim_summary.json" late_commands)
+echo "simulator: $late steps ran with a command that answered older sensors"
 accepted=$(json_number "$work/host_summary.json" operator_accepted)
 rejected=$(json_number "$work/host_summary.json" operator_rejected)
 echo "host: accepted $accepted, rejected $rejected"

@@ -22,3 +22,8 @@ skate_add_test(ekf_test LABEL unit SOURCES ekf_test.cc
                ${PROJECT_SOURCE_DIR}/plugins/estimators/ekf/leg_odometry_ekf.cc)
 skate_add_test(ekf_consistency_test LABEL unit SOURCES ekf_consistency_test.cc
                ${PROJECT_SOURCE_DIR}/plugins/estimators/ekf/leg_odometry_ekf.cc)
+find_package(Threads REQUIRED)
+# Real time (a robot thread at 400 Hz, answer latency measured): integration and serial, and
+# left to the gcc tree like the other real-time tests.
+skate_add_test(loop_pacing_test LABEL integration SERIAL SOURCES loop_pacing_test.cc
+               LIBS skate::runtime Threads::Threads)

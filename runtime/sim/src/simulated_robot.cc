@@ -187,6 +187,12 @@ bool SimulatedRobotNode::Step(const StepInfo& step, const JointCommand* command,
     stale_ = false;
   }
   if (stale_) ++stale_periods_;
+  // Step k's sensors went out at the end of step k-1; a command answering them is on time.
+  if (!stale_) {
+    const std::int64_t age = step.k - held_.step;
+    if (age > 0) ++late_commands_;
+    max_command_age_ = std::max(max_command_age_, age);
+  }
   if (options_.motors_off != nullptr && *options_.motors_off) {
     std::fill(held_.mode.begin(), held_.mode.end(), JointMode::kOff);
     held_.tau_ff.setZero();

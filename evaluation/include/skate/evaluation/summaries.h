@@ -43,6 +43,10 @@ struct SimSummary {
   bool ideal_sensors{false};
   bool wheel_encoders{false};
   double odometry_rate_hz{0.0};
+  // Control steps run with a command that answered older sensors than the step's own, and the
+  // largest age (steps): the real-time loop's delay beyond lockstep (0 there).
+  std::int64_t late_commands{0};
+  std::int64_t max_command_age{0};
 };
 
 struct HostSummary {

@@ -13,6 +13,12 @@
 // peer. Real time: every period, on an absolute timer: TakeLatest -> node.Step -> Send; no
 // input for more than stale_periods periods (after the first) calls node.OnInputStale each
 // period, and a peer whose link says lost or gone then calls node.OnPeerLost once.
+// Real time paced by input (the controller side): a step starts as soon as the peer's next
+// message arrives — the robot is the clock, as a controller triggered by its robot's state — or
+// at the latest pace_timeout after the last start, then without one. On its own timer the
+// controller would read each sample a random phase (0-1 period) after the robot sent it, fixed
+// for the whole run, and its answer would miss the robot's next period when that phase is near
+// either end: a whole control period of extra delay in some runs and none in others.
 //
 // A lost peer (lockstep: a failed wait; real time: stale and lost/gone) asks the node what to
 // do: stop the loop, hold (run on the wall clock for hold_steps more periods with no input,
@@ -53,6 +59,8 @@ struct LoopOptions {
   bool wait_for_peer{true};       // real time: wait for the peer before the first period
   bool peer_leaving_ends{false};  // lockstep with steps < 0: a peer that leaves cleanly ends it
   int stale_periods{3};           // real time: input older than this many periods is stale
+  bool paced_by_input{false};     // real time: each step waits for the peer's next message
+  double pace_timeout{1.5};       // paced: in periods, the longest wait before a step without
   std::int64_t hold_steps{0};     // PeerLossAction::kHold
 };
 

@@ -131,6 +131,11 @@ class SimulatedRobotNode final : public LoopNode<JointCommand, SensorFrame> {
   // True while commands are stale (or none came yet): the robot damps.
   const bool& stale() const { return stale_; }
   std::uint64_t stale_periods() const { return stale_periods_; }
+  // Steps whose command in force answered older sensors than the step's own (its sensors were
+  // sent a step or more before: the command missed its period), and the largest such age in
+  // steps. 0 in lockstep; in real time, the loop's own delay.
+  std::int64_t late_commands() const { return late_commands_; }
+  std::int64_t max_command_age() const { return max_command_age_; }
   const sim::Simulator& simulator() const { return sim_; }
   // The newest simulated odometry sample (sequence 0: none yet).
   const OdometryInput& odometry() const { return odometry_latest_; }
@@ -147,6 +152,7 @@ class SimulatedRobotNode final : public LoopNode<JointCommand, SensorFrame> {
   OdometryInput odometry_latest_;
   bool stale_{true};
   std::uint64_t stale_periods_{0};
+  std::int64_t late_commands_{0}, max_command_age_{0};
   bool active_{false};
   bool realtime_{false};
   double wall_start_{0.0};
