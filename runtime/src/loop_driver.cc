@@ -160,6 +160,10 @@ LoopResult LoopDriver<In, Out>::Run(Link<In, Out>& link, LoopNode<In, Out>& node
       if (!realtime) {  // the rest runs on the wall clock
         realtime = true;
         timer.emplace(options_.period);
+      } else if (options_.paced_by_input) {
+        // Paced, the timer has not run since the start: its schedule begins now, or it would
+        // return at once for every period missed and the hold would pass in no time.
+        timer->Start();
       }
     }
     return true;

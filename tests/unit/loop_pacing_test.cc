@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <atomic>
 #include <chrono>
 #include <condition_variable>
 #include <deque>
@@ -24,7 +25,9 @@ using Clock = std::chrono::steady_clock;
 // and a condition variable stand in for the middleware).
 class ThreadedRobotLink final : public RobotLink {
  public:
-  ThreadedRobotLink(std::chrono::microseconds period, int count) {
+  // `lost_after`: the link reports its peer lost once the robot has sent everything.
+  ThreadedRobotLink(std::chrono::microseconds period, int count, bool lost_after = false)
+      : lost_after_(lost_after) {
     robot_ = std::thread([this, period, count] {
       auto next = Clock::now() + period;
       for (int i = 0; i < count; ++i) {
@@ -35,6 +38,7 @@ class ThreadedRobotLink final : public RobotLink {
         sent_.push_back(queue_.back().sent);
         cv_.notify_one();
       }
+      done_ = true;
     });
   }
   ~ThreadedRobotLink() override { robot_.join(); }
@@ -56,7 +60,7 @@ class ThreadedRobotLink final : public RobotLink {
     return true;
   }
   bool Send(const JointCommand&) override { return true; }
-  PeerHealth Peer() override { return {}; }
+  PeerHealth Peer() override { return {lost_after_ && done_, false}; }
   std::vector<Clock::time_point> sent() {
     std::lock_guard<std::mutex> lock(mutex_);
     return sent_;
@@ -75,12 +79,15 @@ class ThreadedRobotLink final : public RobotLink {
   std::condition_variable cv_;
   std::deque<Sample> queue_;
   std::vector<Clock::time_point> sent_;
+  bool lost_after_;
+  std::atomic<bool> done_{false};
   std::thread robot_;
 };
 
 // Records when each step ran and which sample it had.
 class RecordingNode final : public LoopNode<SensorFrame, JointCommand> {
  public:
+  explicit RecordingNode(PeerLossAction on_loss = PeerLossAction::kStop) : on_loss_(on_loss) {}
   void Activate() override {}
   void Deactivate() noexcept override {}
   void SizeBuffers(SensorFrame*, JointCommand*) override {}
@@ -94,7 +101,8 @@ class RecordingNode final : public LoopNode<SensorFrame, JointCommand> {
   }
   PeerLossAction OnPeerLost(std::int64_t, LinkStatus, JointCommand*, bool* send) override {
     *send = false;
-    return PeerLossAction::kStop;
+    lost_at = Clock::now();
+    return on_loss_;
   }
   struct Record {
     std::int64_t sample;
@@ -102,6 +110,10 @@ class RecordingNode final : public LoopNode<SensorFrame, JointCommand> {
   };
   std::vector<Record> steps;
   int stale{0};
+  Clock::time_point lost_at{};
+
+ private:
+  PeerLossAction on_loss_;
 };
 
 TEST(LoopPacing, EachSampleIsAnsweredOnceInOrderAsItArrives) {
@@ -149,6 +161,27 @@ TEST(LoopPacing, EachSampleIsAnsweredOnceInOrderAsItArrives) {
       std::chrono::duration<double>(node.steps.back().at - node.steps[node.steps.size() - 15].at)
           .count();
   EXPECT_GT(tail_s, 14 * options.pace_timeout * options.period * 0.9);
+}
+
+// A node that holds after losing its peer (LoopOptions::hold_steps) holds on the wall clock:
+// the hold's periods pass one period each, not all at once.
+TEST(LoopPacing, AHoldAfterALostPeerRunsOnTheWallClock) {
+  LoopOptions options;
+  options.schedule = Schedule::kRealTime;
+  options.period = 0.0025;
+  options.paced_by_input = true;
+  options.stale_periods = 4;
+  options.hold_steps = 40;  // 0.1 s
+  RecordingNode node(PeerLossAction::kHold);
+  node.steps.reserve(2000);
+  ThreadedRobotLink link(std::chrono::microseconds(2500), 100, /*lost_after=*/true);
+  ControllerLoop driver(options);
+  const LoopResult result = driver.Run(link, node);
+  EXPECT_EQ(result.end, LoopEnd::kPeerLost);
+  ASSERT_NE(node.lost_at, Clock::time_point{});
+  const double hold_s = std::chrono::duration<double>(node.steps.back().at - node.lost_at).count();
+  EXPECT_GT(hold_s, 0.9 * options.hold_steps * options.period)
+      << "the hold took " << hold_s << " s";
 }
 
 }  // namespace
