@@ -60,7 +60,7 @@ sanitize_tests() {
   # The tests that time the lease itself (a killed peer reported within it) keep it.
   SKATE_DDS_PROFILES=$profiles ctest --test-dir "$sanitize_dir" -L '^integration$' \
     --output-on-failure --timeout 900 \
-    -E '^(DdsLockstep\.Kill|HalPath\.(RealTimeRun|KillingTheHostInRealTime|RestartedHost)|teleop\.(script_drives_robot|ros2_publisher_drives_host|netns|security)|LoopPacing\..*)$' ||
+    -E '^(DdsLockstep\.Kill|HalPath\.(RealTimeRun|KillingTheHostInRealTime|RestartedHost)|teleop\.(script_drives_robot|ros2_publisher_drives_host|netns|security)$|LoopPacing\.)' ||
     rc=1
   ctest --test-dir "$sanitize_dir" -L '^integration$' -R '^DdsLockstep\.Kill' --output-on-failure \
     --timeout 900 || rc=1
