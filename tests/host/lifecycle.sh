@@ -74,7 +74,10 @@ hal_case() {  # hal_case NAME ACTION EXPECTED_EXIT EXPECTED_END MOTORS_OFF
 </skate_hal>
 XML
   local robot_config=$source_dir/configs/robots/anymal_b_wheels.xml
-  "$bin/skate-robot-emulator" "$robot_config" --duration 3 --port "$port" --idle-timeout 5 \
+  # The emulator outlasts the HAL's 5 s lockstep lease on the host: when the host is killed the
+  # HAL must see it lost and damp before the emulator gives up on the HAL's silence (with both
+  # at 5 s the two timers raced; the sanitizer tree's slower steps let the emulator win once).
+  "$bin/skate-robot-emulator" "$robot_config" --duration 3 --port "$port" --idle-timeout 12 \
     --report "$dir" --quiet 2>"$dir/emulator.err" &
   local emulator=$!
   pids+=("$emulator")
