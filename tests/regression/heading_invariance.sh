@@ -13,27 +13,13 @@ name=$(basename "$scenario" .xml)
 rm -rf "$out"
 mkdir -p "$out"
 
+source "$(dirname "${BASH_SOURCE[0]}")/inprocess_runs.sh"
 runs=()
-for yaw in 0 30 45 90; do runs+=("yaw$yaw --seed 1 --initial-yaw $yaw"); done
-for seed in 2 3 4 5; do runs+=("seed$seed --seed $seed"); done
-pids=()
-for run in "${runs[@]}"; do
-  read -r tag args <<<"$run"
-  # shellcheck disable=SC2086
-  "$skate" run "$scenario" --inprocess --quiet $args --report "$out/$tag" >"$out/$tag.json" &
-  pids+=($!)
-  if (( ${#pids[@]} >= 2 )); then wait "${pids[0]}" || true; pids=("${pids[@]:1}"); fi
-done
-for p in "${pids[@]}"; do wait "$p" || true; done
-
+for yaw in 0 30 45 90; do runs+=("yaw$yaw $scenario --seed 1 --initial-yaw $yaw"); done
+for seed in 2 3 4 5; do runs+=("seed$seed $scenario --seed $seed"); done
+run_in_process "$skate" "$out" "${runs[@]}"
 status=0
-for run in "${runs[@]}"; do
-  read -r tag _ <<<"$run"
-  if ! jq -e '.pass == true' "$out/$tag.json" >/dev/null 2>&1; then
-    echo "FAIL $name $tag: $(jq -c '.failed' "$out/$tag.json" 2>/dev/null || echo 'no summary')"
-    status=1
-  fi
-done
+all_passed "$out" yaw0 yaw30 yaw45 yaw90 seed2 seed3 seed4 seed5 | sed "s/^FAIL /FAIL $name /" || status=1
 
 # Spread (max - min) / mean of a metric over a set of runs, in percent.
 spread() {

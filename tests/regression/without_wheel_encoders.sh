@@ -12,29 +12,19 @@ shift 2
 rm -rf "$out"
 mkdir -p "$out"
 
-runs=()
+source "$(dirname "${BASH_SOURCE[0]}")/inprocess_runs.sh"
+runs=() tags=()
 for scenario in "$@"; do
-  for seed in 1 2 3 4 5; do runs+=("$scenario $seed"); done
+  for seed in 1 2 3 4 5; do
+    tags+=("$(basename "$scenario" .xml)_seed$seed")
+    runs+=("${tags[-1]} $scenario --no-wheel-encoders --seed $seed")
+  done
 done
-pids=()
-for run in "${runs[@]}"; do
-  read -r scenario seed <<<"$run"
-  tag="$(basename "$scenario" .xml)_seed$seed"
-  "$skate" run "$scenario" --inprocess --quiet --no-wheel-encoders --seed "$seed" \
-    --report "$out/$tag" >"$out/$tag.json" &
-  pids+=($!)
-  if (( ${#pids[@]} >= 2 )); then wait "${pids[0]}" || true; pids=("${pids[@]:1}"); fi
-done
-for p in "${pids[@]}"; do wait "$p" || true; done
-
+run_in_process "$skate" "$out" "${runs[@]}"
 status=0
-for run in "${runs[@]}"; do
-  read -r scenario seed <<<"$run"
-  tag="$(basename "$scenario" .xml)_seed$seed"
-  if ! jq -e '.pass == true' "$out/$tag.json" >/dev/null 2>&1; then
-    echo "FAIL $tag: $(jq -c '.failed' "$out/$tag.json" 2>/dev/null || echo 'no summary')"
-    status=1
-  elif ! jq -e '.wheel_encoders == 0' "$out/$tag.json" >/dev/null; then
+all_passed "$out" "${tags[@]}" || status=1
+for tag in "${tags[@]}"; do
+  if [[ -f $out/$tag.json ]] && ! jq -e '.wheel_encoders == 0' "$out/$tag.json" >/dev/null 2>&1; then
     echo "FAIL $tag: the run says it had wheel encoders"
     status=1
   fi

@@ -167,13 +167,7 @@ void LegOdometryEkf::UpdateContact(int leg, const Eigen::Vector3d& p_BWi_B) {
                       H_foot * PHt.middleRows(Foot(leg), 3);
   S.diagonal().array() += noise_.kinematics * noise_.kinematics;
   const Eigen::Matrix<double, Eigen::Dynamic, 3, 0, kMaxState, 3> K = PHt.lazyProduct(S.inverse());
-  const Eigen::Matrix<double, Eigen::Dynamic, 1, 0, kMaxState, 1> dx = K.lazyProduct(residual);
-  p_ += dx.segment<3>(kP);
-  v_ += dx.segment<3>(kV);
-  R_ = R_ * QuaternionExp(dx.segment<3>(kTheta)).toRotationMatrix();
-  b_a_ += dx.segment<3>(kBa);
-  b_g_ += dx.segment<3>(kBg);
-  for (int i = 0; i < num_legs_; ++i) feet_[i] += dx.segment<3>(Foot(i));
+  ApplyCorrection(K.lazyProduct(residual));
   SubtractOuter(K, PHt, &P_);  // K H P, with H P = (P Hᵀ)ᵀ
 }
 
