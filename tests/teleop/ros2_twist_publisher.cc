@@ -5,9 +5,14 @@
 // on 127.0.0.1 (UDP only, unicast discovery), as the tests require.
 //
 //   ros2_twist_publisher --domain D [--forward V] [--yaw-rate W] [--rate HZ] [--seconds S]
-//                        [--best-effort] [--nan N] [--wait-match S]
+//                        [--best-effort] [--nan N] [--wait-match S] [--settle S]
 //
 // --nan N first publishes N commands whose linear.x is NaN (the host must reject them).
+// --settle S (default 0.5) waits after the writer matched before the first write: the writer
+// matches the reader before the reader has matched the writer, and a sample written in that
+// window is lost to a VOLATILE reader (the reader ignores the first heartbeat of a writer it does
+// not know yet, and the writer then GAPs the sample: Fast-DDS #2641 and the explanation in #532).
+// A fresh clone's CI saw 4 of 5 NaN commands counted for that reason.
 // Exit: 0 published, 3 no subscriber matched within --wait-match seconds, 2 bad arguments.
 
 #include <chrono>
@@ -37,7 +42,7 @@ namespace {
 
 struct Args {
   int domain{-1};
-  double forward{0.3}, yaw_rate{0.0}, rate{10.0}, seconds{3.0}, wait_match{15.0};
+  double forward{0.3}, yaw_rate{0.0}, rate{10.0}, seconds{3.0}, wait_match{15.0}, settle{0.5};
   bool best_effort{false};
   int nan{0};
 };
@@ -62,12 +67,14 @@ bool Parse(int argc, char** argv, Args* a) {
       a->nan = std::atoi(argv[++i]);
     } else if (has && k == "--wait-match") {
       a->wait_match = std::atof(argv[++i]);
+    } else if (has && k == "--settle") {
+      a->settle = std::atof(argv[++i]);
     } else {
       std::fprintf(stderr, "ros2_twist_publisher: bad argument %s\n", k.c_str());
       return false;
     }
   }
-  return a->domain >= 0 && a->domain <= 232 && a->rate > 0;
+  return a->domain >= 0 && a->domain <= 232 && a->rate > 0 && a->settle >= 0 && a->settle <= 10;
 }
 
 }  // namespace
@@ -121,6 +128,7 @@ int main(int argc, char** argv) {
     code = 3;
   } else {
     std::printf("matched %d subscriber(s)\n", matched.current_count);
+    std::this_thread::sleep_for(std::chrono::duration<double>(a.settle));
     geometry_msgs::msg::dds_::Twist_ twist;
     const int total = a.nan + static_cast<int>(std::lround(a.seconds * a.rate));
     const auto period = std::chrono::duration<double>(1.0 / a.rate);
