@@ -14,6 +14,7 @@
 #include "skate/runtime/cli.h"
 #include "skate/runtime/controller_process.h"
 #include "skate/runtime/dds_links.h"
+#include "skate/setup_check.h"
 
 int main(int argc, char** argv) {
   using namespace skate;
@@ -57,6 +58,7 @@ int main(int argc, char** argv) {
     if (!scenario_file.empty()) scenario = LoadScenario(scenario_file);
     PluginLoader loader;
     ConfiguredRobot robot = ConfigureRobot(config, loader, RobotParts::kAll);
+    RequirePhysicalSetup(robot);  // what `skate check` refuses never runs
     const auto participant = runtime::MakeParticipant(
         config, {runtime::ProcessRole::kHost, cli.domain, cli.security, runtime::PeerLease(cli)});
     const double seconds = duration > 0 ? duration : (scenario ? scenario->duration : 0.0);

@@ -24,6 +24,7 @@ int main(int argc, char** argv) {
   CLI::App app{"skate-inprocess: a scenario with physics and controller in one process",
                "skate-inprocess"};
   app.add_option("--scenario", request.scenario, "Scenario XML")->required();
+  app.add_option("config", request.config, "A robot config in place of the scenario's");
   app.add_option("--world", request.world, "World XML (default: the scenario's)");
   app.add_option("--duration", request.duration, "Simulated seconds (default: the scenario's)");
   app.add_option("--seed", request.seed, "Seed of the sensor noise");

@@ -7,12 +7,14 @@ configure_file(cmake/version.h.in ${CMAKE_CURRENT_BINARY_DIR}/include/skate/vers
 add_library(skate_core SHARED
   src/config_error.cc
   src/dense_qp.cc
+  src/link_collider.cc
   src/parameter_reader.cc
   src/plane_fit.cc
   src/plugin_loader.cc
   src/quintic_spline.cc
   src/robot_config.cc
   src/scenario_config.cc
+  src/setup_check.cc
   src/robot_model.cc
   src/robot_setup.cc
   src/types.cc

@@ -1,6 +1,11 @@
 find_package(CLI11 CONFIG REQUIRED)
 
-add_executable(skate skate/main.cc skate/check_command.cc skate/child_process.cc
+# skate robot init's logic (tools/robot_init), a library of its own for its tests.
+add_library(skate_robot_init STATIC robot_init/robot_init.cc)
+target_link_libraries(skate_robot_init PUBLIC skate::core PRIVATE urdfdom::urdfdom_model)
+skate_set_warnings(skate_robot_init)
+
+add_executable(skate skate/main.cc skate/check_command.cc skate/child_process.cc skate/robot_command.cc
   skate/plugins_command.cc skate/run_command.cc skate/regress_command.cc
   skate/regress_report.cc skate/security_command.cc
   teleop/teleop_command.cc teleop/teleop_link.cc teleop/script_source.cc
@@ -9,8 +14,8 @@ add_executable(skate skate/main.cc skate/check_command.cc skate/child_process.cc
 # skate::transport for `skate teleop` (DDS), skate::evaluation for `skate run`'s figures,
 # skate::sim_physics for reading worlds (provenance, checks); never estimator, planner or
 # controller code.
-target_link_libraries(skate PRIVATE skate::runtime skate::evaluation skate::transport
-                      skate::sim_physics CLI11::CLI11)
+target_link_libraries(skate PRIVATE skate::runtime skate::evaluation skate::transport skate::hal
+                      skate::sim_physics skate_robot_init tinyxml2::tinyxml2 CLI11::CLI11)
 skate_set_warnings(skate)
 install(TARGETS skate RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 

@@ -62,6 +62,29 @@ Eigen::VectorXd ParseNumbers(const std::string& file, const tinyxml2::XMLElement
   return Eigen::Map<const Eigen::VectorXd>(values.data(), static_cast<Eigen::Index>(values.size()));
 }
 
+// mount_xyz / mount_rpy of <legs> or <leg>: three finite numbers each, on top of `base`.
+SkateMount ReadMount(const std::string& file, const tinyxml2::XMLElement& e, SkateMount base) {
+  auto three = [&](const char* attribute, Eigen::Vector3d* out) {
+    if (e.Attribute(attribute) == nullptr) return false;
+    const Eigen::VectorXd v = ParseNumbers(file, e, attribute);
+    if (v.size() != 3) {
+      xml::Fail(
+          file, e,
+          std::string("attribute '") + attribute + "': expected 3 numbers (" +
+              (std::string(attribute) == "mount_xyz" ? "x y z in m" : "roll pitch yaw in rad") +
+              "), got " + std::to_string(v.size()));
+    }
+    *out = v;
+    return true;
+  };
+  three("mount_xyz", &base.p_FM_F);
+  if (base.p_FM_F.norm() > 1.0) {
+    xml::Fail(file, e, "attribute 'mount_xyz': expected an offset within 1 m of the foot frame");
+  }
+  if (three("mount_rpy", &base.rpy_FM)) base.level = false;
+  return base;
+}
+
 // One optional numeric attribute of a spec element: its name, where it goes, its range.
 struct SpecField {
   const char* attribute;
@@ -163,8 +186,8 @@ RobotConfig LoadRobotConfig(const std::string& path) {
   const tinyxml2::XMLElement& root = doc.Root("skate_robot");
   xml::CheckAttributes(file, root, {"name", "format"});
   xml::CheckChildren(file, root,
-                     {"urdf", "legs", "rates", "dds", "sensors", "actuators", "skate", "estimator",
-                      "planner", "controller"});
+                     {"urdf", "legs", "rates", "dds", "sensors", "actuators", "setup_check",
+                      "skate", "estimator", "planner", "controller"});
   config.name = xml::RequiredString(file, root, "name");
   const std::string format = xml::RequiredString(file, root, "format");
   if (format != "1")
@@ -181,16 +204,19 @@ RobotConfig LoadRobotConfig(const std::string& path) {
   }
 
   const tinyxml2::XMLElement* legs = xml::Child(file, root, "legs", true);
-  xml::CheckAttributes(file, *legs, {});
+  xml::CheckAttributes(file, *legs, {"mount_xyz", "mount_rpy"});
   xml::CheckChildren(file, *legs, {"leg"});
+  const SkateMount every_leg = ReadMount(file, *legs, SkateMount{});
   std::set<std::string> leg_names;
   for (const tinyxml2::XMLElement* leg = legs->FirstChildElement("leg"); leg != nullptr;
        leg = leg->NextSiblingElement("leg")) {
-    xml::CheckAttributes(file, *leg, {"name", "foot_frame", "nominal_joint_positions"});
+    xml::CheckAttributes(
+        file, *leg, {"name", "foot_frame", "nominal_joint_positions", "mount_xyz", "mount_rpy"});
     xml::CheckChildren(file, *leg, {});
     LegConfig l{xml::RequiredString(file, *leg, "name"),
                 xml::RequiredString(file, *leg, "foot_frame"),
-                ParseNumbers(file, *leg, "nominal_joint_positions"), leg->GetLineNum()};
+                ParseNumbers(file, *leg, "nominal_joint_positions"), leg->GetLineNum(),
+                ReadMount(file, *leg, every_leg)};
     if (!leg_names.insert(l.name).second)
       xml::Fail(file, *leg, "duplicate leg name '" + l.name + "'");
     config.legs.push_back(std::move(l));
@@ -233,6 +259,18 @@ RobotConfig LoadRobotConfig(const std::string& path) {
   }
   if (const tinyxml2::XMLElement* actuators = xml::Child(file, root, "actuators", false)) {
     ReadActuators(file, *actuators, &config.actuators);
+  }
+
+  if (const tinyxml2::XMLElement* check = xml::Child(file, root, "setup_check", false)) {
+    SetupCheckSpec& c = config.setup_check;
+    ReadSpec(file, *check,
+             {{"claw_clearance", &c.claw_clearance, 0.0, 0.1},
+              {"stance_tolerance", &c.stance_tolerance, 0.0, 0.1},
+              {"collider_clearance", &c.collider_clearance, 0.0, 0.1},
+              {"joint_limit_margin", &c.joint_limit_margin, 0.0, 0.5},
+              {"min_reach_ratio", &c.min_reach_ratio, 0.0, 1.0},
+              {"standing_effort_fraction", &c.standing_effort_fraction, 0.01, 1.0}});
+    c.line = check->GetLineNum();
   }
 
   config.skate = ReadPlugin(file, root, "skate", "model");

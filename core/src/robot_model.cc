@@ -102,6 +102,30 @@ void CheckPose(const std::string& file, int line, const std::string& element,
   }
 }
 
+// The pose of a leg's skate mount M in its foot frame F, given R_BF at the nominal stance and
+// the leg's abduction `roll` (skate/config/robot_config.h says what a levelled mount is).
+Eigen::Isometry3d MountPose(const SkateMount& mount, const Eigen::Matrix3d& R_BF, double roll) {
+  Eigen::Isometry3d X_FM = Eigen::Isometry3d::Identity();
+  X_FM.translation() = mount.p_FM_F;
+  if (!mount.level) {
+    X_FM.linear() = (Eigen::AngleAxisd(mount.rpy_FM.z(), Eigen::Vector3d::UnitZ()) *
+                     Eigen::AngleAxisd(mount.rpy_FM.y(), Eigen::Vector3d::UnitY()) *
+                     Eigen::AngleAxisd(mount.rpy_FM.x(), Eigen::Vector3d::UnitX()))
+                        .toRotationMatrix();
+    return X_FM;
+  }
+  const Eigen::Matrix3d R_BM = Eigen::AngleAxisd(roll, Eigen::Vector3d::UnitX()).toRotationMatrix();
+  const Eigen::Matrix3d R_FM = R_BF.transpose() * R_BM;
+  // Level to rounding (a URDF that levels its foot frames, as the shipped ones): F itself, so
+  // that its figures stay bit for bit what they were before mounts existed.
+  constexpr double kRounding = 1e-12;
+  if ((R_FM - Eigen::Matrix3d::Identity()).cwiseAbs().maxCoeff() > kRounding) X_FM.linear() = R_FM;
+  return X_FM;
+}
+
+// A joint whose axis at the nominal stance is within ≈ 11° of the torso's x axis abducts its leg.
+constexpr double kAbductionAxis = 0.98;
+
 struct TempJoint {
   urdf::JointConstSharedPtr urdf;
   int parent_temp_body;  // temp body index of the parent (0 = base)
@@ -327,6 +351,28 @@ RobotModel RobotModel::FromUrdf(const std::string& file, const std::vector<LegCo
       throw ConfigError(file, 0, "", "leg '" + leg.name + "': its first joint is not on the base");
     }
     model.legs_.push_back(std::move(leg));
+  }
+
+  // Each leg's foot frame becomes its skate mount M (the frame every skate model poses in).
+  {
+    RobotData data = model.MakeData();
+    model.UpdateKinematics(Eigen::Isometry3d::Identity(), model.NominalJointPositions(), &data);
+    std::vector<Eigen::Isometry3d> X_FM;
+    for (size_t l = 0; l < legs.size(); ++l) {
+      // The leg's abduction: its joints about the torso's x axis (the foot frame's own
+      // orientation, pitched with the shank or yawed, says nothing about it).
+      double roll = 0.0;
+      for (int j : model.legs_[l].joints) {
+        const double along_x = data.axis_I[static_cast<size_t>(j)].x();
+        if (std::abs(along_x) > kAbductionAxis) roll += along_x * model.NominalJointPositions()[j];
+      }
+      X_FM.push_back(MountPose(legs[l].mount,
+                               model.FramePose(data, model.legs_[l].foot_frame).linear(), roll));
+    }
+    for (size_t l = 0; l < legs.size(); ++l) {
+      RobotFrame& foot = model.frames_[model.legs_[l].foot_frame];
+      foot.X_BkF = foot.X_BkF * X_FM[l];
+    }
   }
 
   for (const FrameMass& m : extra_masses) {

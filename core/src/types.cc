@@ -1,5 +1,8 @@
 #include "skate/types.h"
 
+#include <algorithm>
+#include <cmath>
+
 #include "skate/plugin/motion_controller.h"
 #include "skate/plugin/motion_planner.h"
 #include "skate/plugin/skate_model.h"
@@ -67,6 +70,24 @@ bool ContactConstraintRows::AddEquality(const Eigen::Vector3d& g, double e_value
   e[num_equalities] = e_value;
   ++num_equalities;
   return true;
+}
+
+double SkatePrimitive::LowestZ(const Eigen::Isometry3d& X_IP) const {
+  const double z = X_IP.translation().z();
+  switch (kind) {
+    case Kind::kWheel:
+    case Kind::kBlade: {
+      // A circle about P's y axis: its lowest point is r·|y_P × z| below the centre.
+      const double a_z = X_IP.linear().col(1).z();
+      return z - radius * std::sqrt(std::max(0.0, 1.0 - a_z * a_z));
+    }
+    case Kind::kClaw:
+    case Kind::kSphere:
+      return z - radius;
+    case Kind::kMount:
+      break;
+  }
+  return z;
 }
 
 double SkateGeometry::TotalMass() const {

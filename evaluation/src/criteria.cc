@@ -1,5 +1,6 @@
 #include "skate/evaluation/criteria.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
@@ -54,6 +55,82 @@ std::string ScenarioKind(const ScenarioConfig& scenario, const std::string& skat
   if (scenario.name.find("incline") != std::string::npos) return "incline";
   if (skate_class == "skate::PointFoot") return "walking";
   return "skating";
+}
+
+const std::vector<std::string>& MetricNames() {
+  static const std::vector<std::string> names = {
+      "average_speed",
+      "claw_bite_fraction",
+      "claw_contact_outside_push",
+      "com_shift_before_push",
+      "com_support_margin",
+      "commanded_speed",
+      "cot",
+      "cot_along_path",
+      "cot_estimated",
+      "distance",
+      "estimator_distance",
+      "estimator_distance_error",
+      "estimator_glide_velocity_rms",
+      "estimator_lateral_velocity_rms",
+      "estimator_roll_pitch_rms",
+      "estimator_vertical_velocity_rms",
+      "estimator_yaw_drift",
+      "fell",
+      "final_heading_change",
+      "front_wheel_contact",
+      "ground_truth_readers",
+      "height_deviation",
+      "height_tracking_rms",
+      "host_cot_error",
+      "lateral_drift",
+      "lateral_tracking_rms",
+      "loop_compute_p50_us",
+      "loop_compute_p99_us",
+      "loop_overruns",
+      "loop_period_p99_us",
+      "mean_positive_power",
+      "mean_positive_power_estimated",
+      "mean_speed",
+      "non_skate_contact_force",
+      "path_length",
+      "path_speed",
+      "positive_work",
+      "positive_work_estimated",
+      "push_alternation",
+      "pushes",
+      "real_time_factor",
+      "roll_pitch",
+      "speed_error",
+      "step_turn_heading_change",
+      "straight_distance",
+      "three_foot_support_rows",
+      "velocity_clamp_bound",
+      "wheel_encoders",
+      "wheel_speed_error",
+      "work_glide",
+      "work_push",
+      "work_swing",
+      "yaw_tracking_rms",
+  };
+  return names;
+}
+
+std::vector<std::string> CheckCriterionNames(const std::vector<Criterion>& criteria,
+                                             const std::string& scenario_file) {
+  std::vector<std::string> problems;
+  const std::vector<std::string>& names = MetricNames();
+  for (const Criterion& c : criteria) {
+    const std::string where =
+        scenario_file + ":" + std::to_string(c.line) + ": criterion '" + c.name + "': ";
+    if (!IsMin(c.name) && !IsMax(c.name)) {
+      problems.push_back(where + "expected min_<metric> or max_<metric>");
+    } else if (!std::binary_search(names.begin(), names.end(), c.name.substr(4))) {
+      problems.push_back(where + "no run has a figure '" + c.name.substr(4) +
+                         "' (skate/evaluation/criteria.h: MetricNames)");
+    }
+  }
+  return problems;
 }
 
 std::vector<CriterionFailure> CheckCriteria(const std::vector<Criterion>& criteria,

@@ -6,6 +6,8 @@
 #include <cstdio>
 #include <filesystem>
 
+#include "skate/setup_check.h"
+
 namespace skate::hal {
 namespace {
 
@@ -28,6 +30,7 @@ std::unique_ptr<HalSetup> LoadHal(const std::string& file, bool realtime,
   s->config = LoadHalConfig(file);
   s->robot_config = LoadRobotConfig(s->config.robot_config);
   s->robot = ConfigureRobot(s->robot_config, s->loader, RobotParts::kSkateOnly);
+  RequirePhysicalSetup(s->robot);  // what `skate check` refuses never runs
   s->driver = s->loader.Create<HardwareDriver>(
       s->config.driver.class_name, s->config.driver.library,
       std::filesystem::path(s->config.file).parent_path().string(), s->config.driver.Where());

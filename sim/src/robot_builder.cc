@@ -69,38 +69,19 @@ Principal Diagonalize(double mass, const Eigen::Vector3d& p_BS, const Eigen::Mat
   return p;
 }
 
-Eigen::Isometry3d ToIsometry(const urdf::Pose& pose) {
-  double x, y, z, w;
-  pose.rotation.getQuaternion(x, y, z, w);
-  Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
-  X.linear() = Eigen::Quaterniond(w, x, y, z).normalized().toRotationMatrix();
-  X.translation() = Eigen::Vector3d(pose.position.x, pose.position.y, pose.position.z);
-  return X;
-}
-
-std::unique_ptr<btCollisionShape> MakeUrdfShape(const std::string& file, const std::string& link,
-                                                const urdf::Geometry& g) {
-  switch (g.type) {
-    case urdf::Geometry::BOX: {
-      const auto& b = static_cast<const urdf::Box&>(g);
+std::unique_ptr<btCollisionShape> MakeLinkShape(const LinkCollider& c) {
+  const Eigen::Vector3d& h = c.half_extents;
+  switch (c.kind) {
+    case LinkCollider::Kind::kBox:
       return std::make_unique<btBoxShape>(
-          btVector3(btScalar(b.dim.x / 2), btScalar(b.dim.y / 2), btScalar(b.dim.z / 2)));
-    }
-    case urdf::Geometry::CYLINDER: {
-      const auto& c = static_cast<const urdf::Cylinder&>(g);
-      // URDF cylinders lie along z.
+          btVector3(btScalar(h.x()), btScalar(h.y()), btScalar(h.z())));
+    case LinkCollider::Kind::kCylinder:  // URDF cylinders lie along z
       return std::make_unique<btCylinderShapeZ>(
-          btVector3(btScalar(c.radius), btScalar(c.radius), btScalar(c.length / 2)));
-    }
-    case urdf::Geometry::SPHERE: {
-      const auto& s = static_cast<const urdf::Sphere&>(g);
-      return std::make_unique<btSphereShape>(btScalar(s.radius));
-    }
-    default:
-      throw ConfigError(file, 0, "<link name=\"" + link + "\">",
-                        "unsupported collision geometry: the simulator takes box, cylinder and "
-                        "sphere primitives (no meshes)");
+          btVector3(btScalar(h.x()), btScalar(h.y()), btScalar(h.z())));
+    case LinkCollider::Kind::kSphere:
+      break;
   }
+  return std::make_unique<btSphereShape>(btScalar(h.x()));
 }
 
 // The blade: the circular segment of its arc (radius R about P's y axis, centre at P's origin)
@@ -293,26 +274,14 @@ BuiltRobot BuildRobot(const RobotModel& model, const SimRobotDescription& robot,
   // replaces the foot sphere).
   std::set<std::string> foot_links;
   for (const LegConfig& leg : robot.legs) foot_links.insert(leg.foot_frame);
+  out.link_colliders = LoadLinkColliders(file, model, foot_links);
   std::vector<std::unique_ptr<btCompoundShape>> compounds(model.bodies().size());
-  std::vector<std::shared_ptr<urdf::Link>> links;
-  urdf_model->getLinks(links);
-  // Sort by name: the compound's child order must not depend on urdfdom's map order.
-  std::sort(links.begin(), links.end(),
-            [](const auto& a, const auto& b) { return a->name < b->name; });
-  for (const auto& l : links) {
-    if (foot_links.count(l->name) != 0) continue;
-    const int f = model.FrameIndex(l->name);
-    if (f < 0) continue;
-    const RobotFrame& frame = model.frames()[f];
-    for (const urdf::CollisionSharedPtr& col : l->collision_array) {
-      if (!col || !col->geometry) continue;
-      auto& compound = compounds[frame.body];
-      if (!compound) compound = std::make_unique<btCompoundShape>(/*enableDynamicAabbTree=*/false);
-      const Eigen::Isometry3d X_KC =
-          principal[frame.body].X_BK.inverse() * frame.X_BkF * ToIsometry(col->origin);
-      out.shapes.push_back(MakeUrdfShape(file, l->name, *col->geometry));
-      compound->addChildShape(ToBullet(X_KC), out.shapes.back().get());
-    }
+  for (const LinkCollider& c : out.link_colliders) {
+    auto& compound = compounds[c.body];
+    if (!compound) compound = std::make_unique<btCompoundShape>(/*enableDynamicAabbTree=*/false);
+    const Eigen::Isometry3d X_KC = principal[c.body].X_BK.inverse() * c.X_BkL * c.X_LC;
+    out.shapes.push_back(MakeLinkShape(c));
+    compound->addChildShape(ToBullet(X_KC), out.shapes.back().get());
   }
   for (size_t k = 0; k < compounds.size(); ++k) {
     if (!compounds[k]) continue;

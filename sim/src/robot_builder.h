@@ -12,6 +12,7 @@
 #include <BulletDynamics/Featherstone/btMultiBodyLinkCollider.h>
 
 #include "contact_friction.h"
+#include "skate/model/link_collider.h"
 #include "skate/model/robot_model.h"
 #include "skate/sim/simulator.h"
 
@@ -42,7 +43,8 @@ struct BuiltRobot {
   std::vector<SkateLink> skate_links;
   // The friction frame of each skate collider (its user pointer; contact_friction.h).
   std::vector<std::unique_ptr<ColliderFriction>> friction;
-  std::vector<int> wheel_of_leg;  // index into skate_links, -1 when the leg has no wheel
+  std::vector<LinkCollider> link_colliders;  // the URDF link colliders (not the skates')
+  std::vector<int> wheel_of_leg;             // index into skate_links, -1 when the leg has no wheel
   double total_mass{0.0};
 };
 

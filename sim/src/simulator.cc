@@ -211,31 +211,55 @@ double Simulator::total_mass() const { return impl_->robot.total_mass; }
 double Simulator::StandingBaseHeight(const Eigen::VectorXd& q) const {
   RobotData data = model_->MakeData();
   model_->UpdateKinematics(Eigen::Isometry3d::Identity(), q, &data);
+  // The lowest point of every collider on a horizontal ground: each skate primitive (claws
+  // included: a claw set below its wheel starts on the ground, not in it) and each URDF link
+  // collider (a torso or knee lower than the skates starts on the ground too).
   double lowest = 0.0;
   bool any = false;
-  // The claw is off the ground in stance: the rolling/gliding primitive or the sphere carries
-  // the robot — unless the skate has nothing but claws.
-  bool claws_only = true;
+  auto take = [&](double z) {
+    lowest = any ? std::min(lowest, z) : z;
+    any = true;
+  };
   for (const internal::SkateLink& s : impl_->robot.skate_links) {
-    claws_only = claws_only && s.kind == SkatePrimitive::Kind::kClaw;
-  }
-  // Each primitive's lowest point on a horizontal ground.
-  for (const internal::SkateLink& s : impl_->robot.skate_links) {
-    if (s.kind == SkatePrimitive::Kind::kClaw && !claws_only) continue;
+    if (s.collider == nullptr) continue;  // a primitive on the other end of this leg
     const SkatePrimitive& p = skate_primitives_[s.primitive];
     const Eigen::Isometry3d X_BP =
         model_->FramePose(data, model_->legs()[s.leg].foot_frame) * p.X_FP;
-    const Eigen::Vector3d c = X_BP.translation();
-    double z = c.z() - p.radius;
-    if (p.kind == SkatePrimitive::Kind::kWheel || p.kind == SkatePrimitive::Kind::kBlade) {
-      // A circle about P's y axis: its lowest point is r·|y_P × z| below the centre.
-      const double a_z = X_BP.linear().col(1).z();
-      z = c.z() - p.radius * std::sqrt(std::max(0.0, 1.0 - a_z * a_z));
-    }
-    lowest = any ? std::min(lowest, z) : z;
-    any = true;
+    take(p.LowestZ(X_BP));
+  }
+  for (const LinkCollider& shape : impl_->robot.link_colliders) {
+    take(shape.LowestZ(data.X_IBk[static_cast<size_t>(shape.body)]));
   }
   return any ? -lowest : 0.0;
+}
+
+namespace {
+
+// The lowest world z of a collision shape at X_IS (compounds: of their children).
+double LowestPoint(const btCollisionShape& shape, const btTransform& X_IS) {
+  if (shape.isCompound()) {
+    const auto& compound = static_cast<const btCompoundShape&>(shape);
+    double lowest = std::numeric_limits<double>::infinity();
+    for (int i = 0; i < compound.getNumChildShapes(); ++i) {
+      lowest = std::min(
+          lowest, LowestPoint(*compound.getChildShape(i), X_IS * compound.getChildTransform(i)));
+    }
+    return lowest;
+  }
+  if (!shape.isConvex()) return std::numeric_limits<double>::infinity();
+  const btVector3 down_S = X_IS.getBasis().transpose() * btVector3(0, 0, -1);
+  const btVector3 p_S = static_cast<const btConvexShape&>(shape).localGetSupportingVertex(down_S);
+  return (X_IS * p_S).z();
+}
+
+}  // namespace
+
+double Simulator::LowestColliderZ() const {
+  double lowest = std::numeric_limits<double>::infinity();
+  for (const auto& c : impl_->robot.colliders) {
+    lowest = std::min(lowest, LowestPoint(*c->getCollisionShape(), c->getWorldTransform()));
+  }
+  return lowest;
 }
 
 InitialState Simulator::NominalStance(double clearance, const Eigen::Vector2d& xy) const {

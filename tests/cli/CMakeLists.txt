@@ -7,6 +7,26 @@ foreach(config ${SKATE_SHIPPED_ROBOT_CONFIGS})
                        PASS_REGULAR_EXPRESSION ": ok")
 endforeach()
 
+# Every other kind of shipped Skate XML: scenarios (robot, world, commands, criteria names),
+# worlds and HAL configs.
+file(GLOB SKATE_SHIPPED_XML ${PROJECT_SOURCE_DIR}/configs/scenarios/*.xml
+     ${PROJECT_SOURCE_DIR}/configs/worlds/*.xml ${PROJECT_SOURCE_DIR}/configs/hal/*.xml)
+foreach(file ${SKATE_SHIPPED_XML})
+  get_filename_component(name ${file} NAME_WE)
+  get_filename_component(folder ${file} DIRECTORY)
+  get_filename_component(kind ${folder} NAME)
+  add_test(NAME cli.check.${kind}.${name} COMMAND skate check ${file})
+  set_tests_properties(cli.check.${kind}.${name} PROPERTIES LABELS unit TIMEOUT 60
+                       PASS_REGULAR_EXPRESSION "${name}.xml: ok")
+endforeach()
+
+# Broken physical set-ups: skate check names file, line, leg and number; skate-sim refuses.
+skate_test_domains(broken_setup_domain 1)
+add_test(NAME cli.check_broken_setup
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_broken_setup.sh ${PROJECT_BINARY_DIR}/bin
+                 ${PROJECT_SOURCE_DIR} ${broken_setup_domain})
+set_tests_properties(cli.check_broken_setup PROPERTIES LABELS unit TIMEOUT 120)
+
 add_test(NAME cli.plugins COMMAND skate plugins)
 set_tests_properties(cli.plugins PROPERTIES LABELS unit TIMEOUT 60
   PASS_REGULAR_EXPRESSION "skate::WheelSkate +skate::SkateModel v1.*skate::PointFoot")

@@ -3,7 +3,13 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+#include <regex>
+#include <set>
 
 #include "skate/evaluation/criteria.h"
 #include "skate/evaluation/metrics.h"
@@ -318,6 +324,42 @@ TEST(CriteriaTable, TheShippedTableLoads) {
   const auto rows = LoadCriteriaTable(std::string(SKATE_SOURCE_DIR) + "/configs/pass_criteria.csv");
   EXPECT_GE(rows.size(), 10u);
   for (const CriteriaTableRow& r : rows) EXPECT_FALSE(r.meaning.empty()) << r.criterion;
+}
+
+// MetricNames() (what `skate check` holds a scenario's criteria against) is the set of keys the
+// metric functions write: every key is a literal values["name"] in evaluation/src.
+TEST(MetricNames, AreExactlyTheKeysTheMetricFunctionsWrite) {
+  std::set<std::string> written;
+  const std::regex key(R"re(values\["([a-z0-9_]+)"\])re");
+  for (const auto& e : std::filesystem::recursive_directory_iterator(std::string(SKATE_SOURCE_DIR) +
+                                                                     "/evaluation/src")) {
+    if (e.path().extension() != ".cc") continue;
+    std::ifstream in(e.path());
+    const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    for (std::sregex_iterator m(text.begin(), text.end(), key), end; m != end; ++m) {
+      written.insert((*m)[1].str());
+    }
+  }
+  const std::vector<std::string>& names = MetricNames();
+  EXPECT_TRUE(std::is_sorted(names.begin(), names.end()));
+  EXPECT_EQ(std::set<std::string>(names.begin(), names.end()), written);
+  EXPECT_GE(written.size(), 40u);
+}
+
+TEST(MetricNames, ACriterionNamingNoMetricIsFoundWithItsLine) {
+  std::vector<Criterion> criteria(3);
+  criteria[0].name = "max_roll_pitch";
+  criteria[0].line = 4;
+  criteria[1].name = "max_rol_pitch";
+  criteria[1].line = 5;
+  criteria[2].name = "roll_pitch";
+  criteria[2].line = 6;
+  const std::vector<std::string> problems = CheckCriterionNames(criteria, "s.xml");
+  ASSERT_EQ(problems.size(), 2u);
+  EXPECT_EQ(problems[0].rfind("s.xml:5: criterion 'max_rol_pitch': no run has a figure", 0), 0u)
+      << problems[0];
+  EXPECT_EQ(problems[1].rfind("s.xml:6: criterion 'roll_pitch': expected min_", 0), 0u)
+      << problems[1];
 }
 
 }  // namespace

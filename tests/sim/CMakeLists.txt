@@ -20,3 +20,12 @@ skate_add_test(sim_friction_test LABEL unit SOURCES sim_friction_test.cc LIBS sk
 add_dependencies(sim_friction_test skate_skates)
 
 skate_add_test(sensor_model_test LABEL unit SOURCES sensor_model_test.cc LIBS skate::sim_physics)
+
+# Spawning from the lowest collider, on Bullet's own shapes.
+skate_add_test(spawn_test LABEL unit SOURCES spawn_test.cc LIBS skate::sim_physics skate_robot_init)
+add_dependencies(spawn_test skate_skates)
+
+# The skate mount and the physical set-up check (skate/setup_check.h), with the skate plugins
+# (this folder's helpers configure robots through them).
+skate_add_test(setup_check_test LABEL unit SOURCES setup_check_test.cc LIBS skate::sim_physics)
+add_dependencies(setup_check_test skate_skates)

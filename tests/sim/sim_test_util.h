@@ -3,8 +3,13 @@
 // host uses, and joint commands the tests compute themselves (no controller plugins).
 
 #include <fstream>
+#include <iterator>
 #include <memory>
 #include <string>
+#include <utility>
+#include <vector>
+
+#include <gtest/gtest.h>
 
 #include "skate/config/robot_config.h"
 #include "skate/plugin/plugin_loader.h"
@@ -34,13 +39,15 @@ inline TestRobot LoadTestRobot(const std::string& config_path) {
   return t;
 }
 
-// The ANYmal-B config with its <skate> element replaced: writes it next to the build tree.
-inline std::string WriteRobotConfig(const std::string& name, const std::string& skate_element) {
+// The ANYmal-B config with its <skate> element replaced (and attributes added to <legs>):
+// writes it next to the build tree.
+inline std::string WriteRobotConfig(const std::string& name, const std::string& skate_element,
+                                    const std::string& legs_attributes = "") {
   const std::string path = std::string(SKATE_BINARY_DIR) + "/tests/" + name + ".xml";
   std::ofstream out(path);
   out << "<?xml version=\"1.0\"?>\n<skate_robot name=\"" << name << "\" format=\"1\">\n"
       << "  <urdf file=\"" << SourcePath("configs/robots/anymal_b.urdf") << "\"/>\n"
-      << "  <legs>\n"
+      << "  <legs" << (legs_attributes.empty() ? "" : " " + legs_attributes) << ">\n"
       << "    <leg name=\"LF\" foot_frame=\"LF_FOOT\" nominal_joint_positions=\"0.03 0.4 -0.8\"/>\n"
       << "    <leg name=\"RF\" foot_frame=\"RF_FOOT\" nominal_joint_positions=\"-0.03 0.4 "
          "-0.8\"/>\n"
@@ -56,6 +63,37 @@ inline std::string WriteRobotConfig(const std::string& name, const std::string& 
       << "  <controller class=\"skate::JointPdController\"/>\n"
       << "</skate_robot>\n";
   return path;
+}
+
+// A copy of a source-tree file (e.g. "configs/robots/anymal_b.urdf") in the build tree with
+// every occurrence of each `from` replaced by its `to`; fails the test when a `from` is absent.
+inline std::string WriteVariant(const std::string& name, const std::string& source_relative,
+                                const std::vector<std::pair<std::string, std::string>>& edits) {
+  std::ifstream in(SourcePath(source_relative));
+  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  for (const auto& [from, to] : edits) {
+    size_t at = text.find(from);
+    EXPECT_NE(at, std::string::npos) << "'" << from << "' is not in " << source_relative;
+    for (; at != std::string::npos; at = text.find(from, at + to.size())) {
+      text.replace(at, from.size(), to);
+    }
+  }
+  const std::string extension = source_relative.substr(source_relative.rfind('.'));
+  const std::string path = std::string(SKATE_BINARY_DIR) + "/tests/" + name + extension;
+  std::ofstream(path) << text;
+  return path;
+}
+
+// A shipped robot config (configs/robots/NAME.xml) with edits, its URDF path made absolute (or
+// replaced by `urdf`).
+inline std::string WriteConfigVariant(const std::string& name, const std::string& shipped,
+                                      std::vector<std::pair<std::string, std::string>> edits,
+                                      const std::string& urdf = "") {
+  edits.insert(
+      edits.begin(),
+      {"file=\"anymal_b.urdf\"",
+       "file=\"" + (urdf.empty() ? SourcePath("configs/robots/anymal_b.urdf") : urdf) + "\""});
+  return WriteVariant(name, "configs/robots/" + shipped + ".xml", edits);
 }
 
 // Joint PD on every joint towards q_d, written by the test (the drive evaluates it at physics

@@ -20,14 +20,17 @@ Command AddPluginsCommand(CLI::App* parent);
 Command AddRunCommand(CLI::App* parent);
 Command AddRegressCommand(CLI::App* parent);
 Command AddSecurityCommand(CLI::App* parent);
+Command AddRobotCommand(CLI::App* parent);
 
-// Loads and configures everything CONFIG names without running; prints a summary.
+// Checks FILE (robot config, scenario, world or HAL config) and everything it names, without
+// running; prints a summary (check_command.cc).
 int RunCheck(const std::string& config_path);
 // Lists the plugin libraries found, their classes and interface versions.
 int RunPlugins(bool verbose);
 
 struct RunOptions {
   std::string scenario;
+  std::string robot;            // a robot config in place of the scenario's (default: its own)
   std::string report;           // default report/<scenario name>
   int domain{-1};               // default: leased (runtime::DomainLease)
   long long seed{-1};           // default: the scenario's

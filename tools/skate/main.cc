@@ -14,7 +14,8 @@ int main(int argc, char** argv) {
   const skate::tools::Command commands[] = {
       skate::tools::AddCheckCommand(&app),   skate::tools::AddPluginsCommand(&app),
       skate::tools::AddRunCommand(&app),     skate::tools::AddRegressCommand(&app),
-      skate::teleop::AddTeleopCommand(&app), skate::tools::AddSecurityCommand(&app)};
+      skate::teleop::AddTeleopCommand(&app), skate::tools::AddSecurityCommand(&app),
+      skate::tools::AddRobotCommand(&app)};
   CLI11_PARSE(app, argc, argv);
   const std::vector<std::string> command_line(argv, argv + argc);
   for (const skate::tools::Command& c : commands) {

@@ -57,6 +57,7 @@ std::vector<std::string> SimArguments(const RunOptions& o, const std::string& bi
                                       const std::string& report, int domain) {
   std::vector<std::string> args = {bin + "/skate-sim",     "--scenario", o.scenario, "--domain",
                                    std::to_string(domain), "--report",   report};
+  if (!o.robot.empty()) args.push_back(fs::absolute(o.robot).string());
   if (o.quiet) args.push_back("--quiet");
   return args;
 }
@@ -104,6 +105,7 @@ int RunScenario(const RunOptions& o) {
   ev::Provenance provenance;
   try {
     scenario = LoadScenario(o.scenario);
+    if (!o.robot.empty()) scenario.robot_config = fs::absolute(o.robot).string();
     config = LoadRobotConfig(scenario.robot_config);
     robot = ConfigureRobot(config, loader, RobotParts::kSkateOnly);
     info = ev::DescribeRobot(robot);
@@ -142,6 +144,7 @@ int RunScenario(const RunOptions& o) {
   std::vector<std::vector<std::string>> commands;
   if (o.inprocess) {
     commands.push_back({bin + "/skate-inprocess", "--scenario", o.scenario, "--report", report});
+    if (!o.robot.empty()) commands.back().push_back(scenario.robot_config);
     if (o.quiet) commands.back().push_back("--quiet");
   } else {
     commands.push_back(SimArguments(o, bin, report, domain));
@@ -259,6 +262,9 @@ Command AddRunCommand(CLI::App* parent) {
   CLI::App* app = parent->add_subcommand(
       "run", "Run a scenario headless: skate-sim + skate-host over DDS, then its pass criteria");
   app->add_option("scenario", o->scenario, "Scenario XML")->required();
+  app->add_option("--robot", o->robot,
+                  "A robot config in place of the scenario's (the scenario and its criteria as "
+                  "they are)");
   app->add_option("--report", o->report, "Report folder (default report/<name>)");
   app->add_option("--domain", o->domain, "DDS domain (default: a free one, leased)")
       ->check(CLI::Range(0, 232));

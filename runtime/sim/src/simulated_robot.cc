@@ -8,6 +8,7 @@
 #include <stdexcept>
 
 #include "skate/runtime/exit_codes.h"
+#include "skate/setup_check.h"
 
 namespace skate::runtime {
 namespace {
@@ -19,7 +20,9 @@ double WallNow() {
 }  // namespace
 
 void AddSimulationOptions(CLI::App* app, SimulationRequest* r) {
-  app->add_option("config", r->config, "Robot config XML (or give --scenario)");
+  app->add_option(
+      "config", r->config,
+      "Robot config XML (or give --scenario; with it, in place of the scenario's robot)");
   app->add_option("--scenario", r->scenario, "Scenario XML: robot, world, duration, seed");
   app->add_option("--world", r->world, "World XML (default: the scenario's, else flat)");
   app->add_option("--duration", r->duration, "Simulated seconds");
@@ -57,10 +60,13 @@ void AddSimulationTrialOptions(CLI::App* app, SimulationRequest* r) {
 std::unique_ptr<Simulation> LoadSimulation(const SimulationRequest& r) {
   auto s = std::make_unique<Simulation>();
   if (!r.scenario.empty()) s->scenario = LoadScenario(r.scenario);
-  const std::string config_path = s->scenario ? s->scenario->robot_config : r.config;
+  // A robot config beside the scenario takes the scenario's robot's place (skate run --robot).
+  const std::string config_path =
+      !r.config.empty() ? r.config : (s->scenario ? s->scenario->robot_config : "");
   if (config_path.empty()) throw std::invalid_argument("give a robot config or --scenario");
   s->config = LoadRobotConfig(config_path);
   s->robot = ConfigureRobot(s->config, s->loader, RobotParts::kSkateOnly);
+  RequirePhysicalSetup(s->robot);  // what `skate check` refuses never runs
   s->world_file = !r.world.empty() ? r.world : (s->scenario ? s->scenario->world_file : "");
   s->world = s->world_file.empty() ? sim::WorldDescription::Flat() : sim::LoadWorld(s->world_file);
   if (r.physics_hz > 0.0) {

@@ -3,8 +3,9 @@
 //
 //   <skate_robot name="anymal_b_wheels" format="1">
 //     <urdf file="anymal_b.urdf"/>                      relative to this file
-//     <legs>
-//       <leg name="LF" foot_frame="LF_FOOT" nominal_joint_positions="0.0 0.4 -0.8"/> ...
+//     <legs mount_xyz="0 0 0">                          optional: every leg's skate mount
+//       <leg name="LF" foot_frame="LF_FOOT" nominal_joint_positions="0.0 0.4 -0.8"
+//            mount_rpy="0 0.4 0"/> ...                    optional: this leg's (overrides)
 //     </legs>
 //     <rates control_hz="400" physics_hz="1200"/>       physics a whole multiple of control
 //     <dds domain="42" profile="loopback"/>
@@ -14,6 +15,7 @@
 //       <wheel_encoders counts_per_revolution="16384" noise="1.05e-3"/>  present when given
 //     </sensors>
 //     <actuators command_latency_steps="3" torque_time_constant="0.0025" .../>  optional
+//     <setup_check claw_clearance="0.005" .../>  optional: the bounds of skate/setup_check.h
 //     <skate model="skate::WheelSkate"> <param .../> </skate>
 //     <estimator class="skate::GroundTruthEstimator"/>
 //     <planner class="..."/>   <controller class="..."/>
@@ -31,11 +33,36 @@
 
 namespace skate {
 
+// The skate mount M on a leg's foot frame F: the frame the skate model's primitives are posed
+// in (SkateGeometry's "F" is this frame). The robot model's foot frame of the leg is M.
+struct SkateMount {
+  Eigen::Vector3d p_FM_F{Eigen::Vector3d::Zero()};  // m, mount_xyz
+  // Without mount_rpy the mount is levelled: at the nominal stance R_BM = Rx(φ), its x axis
+  // along the torso's in pitch and heading, and φ the roll the leg's abduction gives it (the
+  // nominal positions of its joints about the torso's x axis; a skate bolted to the shank
+  // cambers with the leg). A foot frame already level to rounding is M as is. With mount_rpy,
+  // R_FM = Rz(yaw) Ry(pitch) Rx(roll), as URDF's rpy.
+  bool level{true};
+  Eigen::Vector3d rpy_FM{Eigen::Vector3d::Zero()};  // rad
+};
+
+// The bounds of the physical set-up check (skate/setup_check.h), <setup_check .../>.
+struct SetupCheckSpec {
+  double claw_clearance{0.005};          // m: every claw above the ground at the nominal stance
+  double stance_tolerance{0.005};        // m: every skate's rolling part this close to the ground
+  double collider_clearance{0.005};      // m: every URDF link collider above the ground
+  double joint_limit_margin{0.02};       // rad: nominal joint positions inside the limits by this
+  double min_reach_ratio{0.1};           // σ_min / σ_max of each foot's position Jacobian
+  double standing_effort_fraction{0.6};  // standing torques within this fraction of the effort
+  int line{0};                           // of <setup_check>, 0 when absent
+};
+
 struct LegConfig {
   std::string name;
   std::string foot_frame;
   Eigen::VectorXd nominal_joint_positions;  // rad, hip to foot
   int line{0};
+  SkateMount mount{};
 };
 
 struct PluginConfig {
@@ -56,6 +83,7 @@ struct RobotConfig {
   double physics_hz{1200.0};
   int dds_domain{0};
   std::string dds_profile{"loopback"};
+  SetupCheckSpec setup_check;
   PluginConfig skate;
   PluginConfig estimator;
   PluginConfig planner;

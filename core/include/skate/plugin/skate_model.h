@@ -39,6 +39,10 @@ struct SkatePrimitive {
   // the hind legs. A claw at the toe of the hind skates and at the heel of the front ones is
   // the mirror image the two skating directions need.
   int end{0};
+
+  // The lowest z in I of the primitive's surface for the pose X_IP of P (a wheel or blade: its
+  // circle about P's y axis; a claw or sphere: its sphere; a mount: its origin).
+  double LowestZ(const Eigen::Isometry3d& X_IP) const;
 };
 
 struct SkateGeometry {

@@ -33,6 +33,15 @@ struct CriterionFailure {
   std::string text;  // "max_roll_pitch (0.31 > 0.25)" or "... cannot be evaluated: ..."
 };
 
+// Every metric name a run's Metrics can carry, sorted: what a criterion min_/max_<name> may
+// name. tests/evaluation keeps it equal to the keys the metric functions write.
+const std::vector<std::string>& MetricNames();
+
+// Before a run: "file:line: criterion 'x': ..." for each criterion that is not min_/max_ of a
+// name of MetricNames() (it could never be evaluated). Empty when every name is known.
+std::vector<std::string> CheckCriterionNames(const std::vector<Criterion>& criteria,
+                                             const std::string& scenario_file);
+
 // Throws std::invalid_argument naming the scenario file and line for a criterion that is not
 // min_/max_.
 std::vector<CriterionFailure> CheckCriteria(const std::vector<Criterion>& criteria,

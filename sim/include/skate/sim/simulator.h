@@ -172,9 +172,13 @@ class Simulator {
   // Σ of the multibody's link masses (robot + skates), kg.
   double total_mass() const;
 
-  // The base height at which the lowest skate point of the stance q touches z = 0 on a
-  // horizontal robot (for placing it at t = 0).
+  // The base height at which the lowest point of every collider (skate primitives, claws
+  // included, and the URDF's link colliders) of the stance q touches z = 0 on a horizontal
+  // robot (for placing it at t = 0: it never starts in penetration).
   double StandingBaseHeight(const Eigen::VectorXd& q) const;
+  // The lowest point of the robot's colliders now, in I (m): from Bullet's own shapes (their
+  // support points, margins included), independent of StandingBaseHeight's geometry.
+  double LowestColliderZ() const;
   // The nominal stance at (x, y), standing on the terrain there (clearance m above it).
   InitialState NominalStance(double clearance = 0.0, const Eigen::Vector2d& xy = {0.0, 0.0}) const;
   // The highest terrain surface below (x, y) (a vertical ray against the static world only):

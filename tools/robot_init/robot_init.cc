@@ -1,0 +1,358 @@
+#include "robot_init.h"
+
+#include <urdf_parser/urdf_parser.h>
+
+#include <algorithm>
+#include <cctype>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <limits>
+#include <map>
+#include <regex>
+#include <sstream>
+
+#include "skate/config/config_error.h"
+#include "skate/config/robot_config.h"
+#include "skate/model/robot_model.h"
+#include "skate/plugin/plugin_loader.h"
+#include "skate/robot_setup.h"
+
+namespace fs = std::filesystem;
+
+namespace skate::robot_init {
+
+bool ParseKneeLayout(const std::string& text, KneeLayout* layout) {
+  static const std::map<std::string, KneeLayout> kNames = {{"auto", KneeLayout::kAuto},
+                                                           {"x", KneeLayout::kX},
+                                                           {"o", KneeLayout::kO},
+                                                           {"backward", KneeLayout::kBackward},
+                                                           {"forward", KneeLayout::kForward}};
+  const auto it = kNames.find(text);
+  if (it == kNames.end()) return false;
+  *layout = it->second;
+  return true;
+}
+
+namespace {
+
+std::string Lower(std::string s) {
+  for (char& c : s) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return s;
+}
+
+// A candidate foot: a leaf link, the movable joints from the root to it.
+struct Leaf {
+  std::string link;
+  std::vector<std::string> joints;
+  int depth{0};  // links from the root
+};
+
+void CollectLeaves(const urdf::ModelInterface& model, const urdf::LinkConstSharedPtr& link,
+                   std::vector<std::string> joints, int depth, std::vector<Leaf>* leaves) {
+  if (link->child_joints.empty()) {
+    leaves->push_back({link->name, joints, depth});
+    return;
+  }
+  for (const urdf::JointSharedPtr& j : link->child_joints) {
+    std::vector<std::string> next = joints;
+    if (j->type == urdf::Joint::REVOLUTE || j->type == urdf::Joint::CONTINUOUS) {
+      next.push_back(j->name);
+    }
+    CollectLeaves(model, model.getLink(j->child_link_name), next, depth + 1, leaves);
+  }
+}
+
+// The legs: one per first movable joint below the root, its foot the leaf below it with the
+// most movable joints (a link named *foot* first, then the deepest, then by name).
+std::vector<Leaf> FindLegs(const std::string& file) {
+  const urdf::ModelInterfaceSharedPtr model = urdf::parseURDFFile(file);
+  if (!model || !model->getRoot()) {
+    throw ConfigError(file, 0, "<robot>",
+                      "not a valid URDF (urdfdom rejected it; run check_urdf for details)");
+  }
+  std::vector<Leaf> leaves;
+  CollectLeaves(*model, model->getRoot(), {}, 0, &leaves);
+  std::map<std::string, Leaf> by_first_joint;
+  for (const Leaf& leaf : leaves) {
+    if (leaf.joints.size() < 3) continue;  // a sensor or a tool, not a leg
+    auto [it, fresh] = by_first_joint.emplace(leaf.joints.front(), leaf);
+    if (fresh) continue;
+    const Leaf& best = it->second;
+    auto rank = [](const Leaf& l) {
+      return std::make_tuple(l.joints.size(), Lower(l.link).find("foot") != std::string::npos,
+                             l.depth);
+    };
+    if (rank(leaf) > rank(best) || (rank(leaf) == rank(best) && leaf.link < best.link)) {
+      it->second = leaf;
+    }
+  }
+  std::vector<Leaf> legs;
+  for (auto& [first, leaf] : by_first_joint) legs.push_back(leaf);
+  if (legs.size() != 4) {
+    std::string found;
+    for (const Leaf& l : legs) found += (found.empty() ? "" : ", ") + l.link;
+    throw ConfigError(file, 0, "<robot>",
+                      "expected a quadruped: four chains of at least three movable joints from "
+                      "the root link '" +
+                          model->getRoot()->name + "' to a leaf link, found " +
+                          std::to_string(legs.size()) + (found.empty() ? "" : " (" + found + ")"));
+  }
+  return legs;
+}
+
+// The depth of the skate's rolling part below its mount, from the template's skate model.
+double SkateDepth(const RobotConfig& template_config) {
+  PluginLoader loader;
+  const ConfiguredRobot robot = ConfigureRobot(template_config, loader, RobotParts::kSkateOnly);
+  double depth = 0.0;
+  bool any = false;
+  for (const SkatePrimitive& p : robot.skate->Geometry().primitives) {
+    if (p.kind != SkatePrimitive::Kind::kWheel && p.kind != SkatePrimitive::Kind::kBlade &&
+        p.kind != SkatePrimitive::Kind::kSphere) {
+      continue;
+    }
+    depth = std::max(depth, -p.LowestZ(p.X_FP));
+    any = true;
+  }
+  if (!any) {
+    throw ConfigError(template_config.file, template_config.skate.params.line(), "<skate>",
+                      "the template's skate has no rolling part (wheel, blade or foot sphere)");
+  }
+  return depth;
+}
+
+struct Solution {
+  Eigen::VectorXd q;
+  bool converged{false};
+  bool knee_backward{false};
+};
+
+// Damped least squares on the foot position over the leg's joints, clamped to the limits.
+Solution SolveLeg(const RobotModel& model, int leg, const Eigen::Vector3d& target,
+                  const Eigen::VectorXd& seed) {
+  const RobotLeg& l = model.legs()[leg];
+  const int n = static_cast<int>(l.joints.size());
+  Eigen::VectorXd q_all = Eigen::VectorXd::Zero(model.num_joints());
+  for (int i = 0; i < n; ++i) q_all[l.joints[i]] = seed[i];
+  RobotData data = model.MakeData();
+  Eigen::MatrixXd J(3, model.num_velocities()), J_leg(3, n);
+  const int body = model.frames()[l.foot_frame].body;
+  Solution s;
+  constexpr int kIterations = 500;
+  constexpr double kDamping = 1e-3;
+  for (int it = 0; it < kIterations; ++it) {
+    model.UpdateKinematics(Eigen::Isometry3d::Identity(), q_all, &data);
+    const Eigen::Vector3d p = model.FramePose(data, l.foot_frame).translation();
+    const Eigen::Vector3d e = target - p;
+    if (e.norm() < 1e-9) {
+      s.converged = true;
+      break;
+    }
+    model.PointJacobian(data, body, p, J);
+    for (int i = 0; i < n; ++i) J_leg.col(i) = J.col(6 + l.joints[i]);
+    const Eigen::Matrix3d A = J_leg * J_leg.transpose() + kDamping * Eigen::Matrix3d::Identity();
+    const Eigen::VectorXd dq = J_leg.transpose() * A.ldlt().solve(e);
+    for (int i = 0; i < n; ++i) {
+      const RobotJoint& joint = model.joints()[l.joints[i]];
+      const double step = std::clamp(dq[i], -0.2, 0.2);
+      q_all[l.joints[i]] = std::clamp(q_all[l.joints[i]] + step, joint.lower, joint.upper);
+    }
+  }
+  s.q.resize(n);
+  for (int i = 0; i < n; ++i) s.q[i] = q_all[l.joints[i]];
+  // The knee (the last joint) behind the line from the joint before it to the foot: backward.
+  model.UpdateKinematics(Eigen::Isometry3d::Identity(), q_all, &data);
+  const Eigen::Vector3d hip = data.p_IJ_I[static_cast<size_t>(l.joints[n - 2])];
+  const Eigen::Vector3d knee = data.p_IJ_I[static_cast<size_t>(l.joints[n - 1])];
+  const Eigen::Vector3d foot = model.FramePose(data, l.foot_frame).translation();
+  const double t =
+      std::abs(foot.z() - hip.z()) > 1e-9 ? (knee.z() - hip.z()) / (foot.z() - hip.z()) : 0.5;
+  s.knee_backward = knee.x() < hip.x() + t * (foot.x() - hip.x());
+  return s;
+}
+
+// The first match of `pattern` in `text` replaced by `with`, taken literally.
+void ReplaceFirst(std::string* text, const std::regex& pattern, const std::string& with) {
+  std::smatch m;
+  if (std::regex_search(*text, m, pattern)) {
+    text->replace(static_cast<size_t>(m.position(0)), static_cast<size_t>(m.length(0)), with);
+  }
+}
+
+std::string Numbers(const Eigen::VectorXd& v) {
+  std::string s;
+  char buffer[32];
+  for (Eigen::Index i = 0; i < v.size(); ++i) {
+    std::snprintf(buffer, sizeof(buffer), "%s%.4f", i ? " " : "",
+                  std::abs(v[i]) < 5e-5 ? 0.0 : v[i]);
+    s += buffer;
+  }
+  return s;
+}
+
+}  // namespace
+
+Proposal ProposeRobotConfig(const Options& o, const std::string& output_path) {
+  const std::string urdf = fs::absolute(o.urdf_file).lexically_normal().string();
+  const RobotConfig templ = LoadRobotConfig(o.template_config);
+  if (!(o.leg_extension > 0.3 && o.leg_extension < 1.0)) {
+    throw std::invalid_argument("leg extension: expected a fraction in (0.3, 1)");
+  }
+  const std::vector<Leaf> leaves = FindLegs(urdf);
+
+  // A model with the legs in any order and q = 0, to see where the feet are.
+  std::vector<LegConfig> legs;
+  for (size_t i = 0; i < leaves.size(); ++i) {
+    LegConfig c;
+    c.name = "leg" + std::to_string(i);
+    c.foot_frame = leaves[i].link;
+    c.nominal_joint_positions =
+        Eigen::VectorXd::Zero(static_cast<Eigen::Index>(leaves[i].joints.size()));
+    legs.push_back(c);
+  }
+  const RobotModel zero = RobotModel::FromUrdf(urdf, legs);
+  RobotData data = zero.MakeData();
+  zero.UpdateKinematics(Eigen::Isometry3d::Identity(), Eigen::VectorXd::Zero(zero.num_joints()),
+                        &data);
+  std::map<std::string, int> by_name;
+  std::vector<Eigen::Vector3d> p0(leaves.size()), hip(leaves.size());
+  for (size_t i = 0; i < leaves.size(); ++i) {
+    p0[i] = zero.FramePose(data, zero.legs()[i].foot_frame).translation();
+    hip[i] = data.p_IJ_I[static_cast<size_t>(zero.legs()[i].joints.front())];
+    const std::string name =
+        std::string(p0[i].y() > 0.0 ? "L" : "R") + (p0[i].x() > 0.0 ? "F" : "H");
+    if (!by_name.emplace(name, static_cast<int>(i)).second) {
+      throw ConfigError(urdf, 0, "<robot>",
+                        "two feet (" + leaves[by_name[name]].link + ", " + leaves[i].link +
+                            ") are on the " + name +
+                            " side at q = 0: expected one foot per side, front and hind");
+    }
+  }
+  const double depth = SkateDepth(templ);
+  // The stance: feet at their footprint; one height for all (the lowest hip's extension).
+  double foot_z = std::numeric_limits<double>::infinity();
+  for (size_t i = 0; i < leaves.size(); ++i) {
+    foot_z = std::min(foot_z, hip[i].z() - o.leg_extension * (hip[i].z() - p0[i].z()));
+  }
+  if (o.stance_height > 0.0) foot_z = -(o.stance_height - depth);
+
+  Proposal out;
+  out.base_height = depth - foot_z;
+  std::vector<LegConfig> final_legs;
+  for (const char* name : {"LF", "RF", "LH", "RH"}) {
+    const int i = by_name.at(name);
+    const bool front = name[1] == 'F';
+    const Eigen::Vector3d target(p0[i].x(), p0[i].y(), foot_z);
+    const int n = static_cast<int>(leaves[i].joints.size());
+    Solution sides[2];  // [0]: seeded knee backward-ish, [1]: forward-ish
+    for (int side = 0; side < 2; ++side) {
+      Eigen::VectorXd seed = Eigen::VectorXd::Zero(n);
+      const double s = side == 0 ? 1.0 : -1.0;
+      seed[n - 2] = 0.5 * s;
+      seed[n - 1] = -1.0 * s;
+      sides[side] = SolveLeg(zero, i, target, seed);
+      // Axis signs differ between robots: try the mirrored seed when it came out the other way.
+      if (!sides[side].converged || sides[side].knee_backward != (side == 0)) {
+        seed[n - 2] = -seed[n - 2];
+        seed[n - 1] = -seed[n - 1];
+        const Solution other = SolveLeg(zero, i, target, seed);
+        if (other.converged && other.knee_backward == (side == 0)) sides[side] = other;
+      }
+    }
+    bool want_backward = front;  // x
+    switch (o.knees) {
+      case KneeLayout::kAuto:
+      case KneeLayout::kX:
+        want_backward = front;
+        break;
+      case KneeLayout::kO:
+        want_backward = !front;
+        break;
+      case KneeLayout::kBackward:
+        want_backward = true;
+        break;
+      case KneeLayout::kForward:
+        want_backward = false;
+        break;
+    }
+    auto valid = [&](const Solution& s, bool backward) {
+      return s.converged && s.knee_backward == backward;
+    };
+    const Solution* chosen = nullptr;
+    if (valid(sides[want_backward ? 0 : 1], want_backward)) {
+      chosen = &sides[want_backward ? 0 : 1];
+    } else if (o.knees == KneeLayout::kAuto &&
+               valid(sides[want_backward ? 1 : 0], !want_backward)) {
+      chosen = &sides[want_backward ? 1 : 0];  // the limits allow only the other side
+    }
+    if (chosen == nullptr) {
+      char where[96];
+      std::snprintf(where, sizeof(where), "(%.3f, %.3f, %.3f) m", target.x(), target.y(),
+                    target.z());
+      throw ConfigError(urdf, 0, "<robot>",
+                        std::string("leg ") + name + " (foot '" + leaves[i].link +
+                            "'): no joint positions within the limits put its foot at " + where +
+                            " with the knee " + (want_backward ? "backward" : "forward") +
+                            (o.knees == KneeLayout::kAuto ? " or the other way" : "") +
+                            ": change the stance (--extension, --height) or --knees");
+    }
+    ProposedLeg leg;
+    leg.name = name;
+    leg.foot_frame = leaves[i].link;
+    leg.joints = leaves[i].joints;
+    leg.q = chosen->q;
+    leg.p_BF_B = target;
+    leg.knee_backward = chosen->knee_backward;
+    out.legs.push_back(leg);
+  }
+
+  // The config: the template's text with <urdf> and <legs> replaced.
+  std::ifstream in(templ.file);
+  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const fs::path out_dir = fs::absolute(output_path).parent_path();
+  const std::string urdf_rel = fs::relative(urdf, out_dir).string();
+  const std::string robot_name = fs::path(output_path).stem().string();
+  std::ostringstream legs_xml;
+  char line[512];
+  std::snprintf(
+      line, sizeof(line),
+      "<!-- Legs found by the kinematic tree of %s; nominal joint positions by inverse\n"
+      "       kinematics: each foot frame under its q = 0 position, %.3f m below the base "
+      "origin,\n       the base %.3f m above flat ground (skate rolling part %.3f m below "
+      "the foot frame). -->\n",
+      fs::path(urdf).filename().c_str(), -foot_z, out.base_height, depth);
+  legs_xml << line << "  <legs>\n";
+  for (const ProposedLeg& l : out.legs) {
+    std::string joints;
+    for (const std::string& j : l.joints) joints += (joints.empty() ? "" : " ") + j;
+    legs_xml << "    <!-- " << l.name << ": " << joints << ", knee "
+             << (l.knee_backward ? "backward" : "forward") << " -->\n"
+             << "    <leg name=\"" << l.name << "\" foot_frame=\"" << l.foot_frame
+             << "\" nominal_joint_positions=\"" << Numbers(l.q) << "\"/>\n";
+  }
+  legs_xml << "  </legs>";
+  const std::regex legs_block(R"(<legs[\s\S]*?</legs>)");
+  const std::regex urdf_element(R"(<urdf\s+file="[^"]*"\s*/>)");
+  const std::regex root_name(R"(<skate_robot\s+name="[^"]*")");
+  if (!std::regex_search(text, legs_block) || !std::regex_search(text, urdf_element) ||
+      !std::regex_search(text, root_name)) {
+    throw ConfigError(templ.file, 0, "<skate_robot>",
+                      "the template must have <skate_robot name=...>, <urdf file=\"...\"/> and "
+                      "<legs>...</legs>");
+  }
+  ReplaceFirst(&text, legs_block, legs_xml.str());
+  ReplaceFirst(&text, urdf_element, "<urdf file=\"" + urdf_rel + "\"/>");
+  ReplaceFirst(&text, root_name, "<skate_robot name=\"" + robot_name + "\"");
+  const std::string header = "<!-- Written by `skate robot init " +
+                             fs::path(urdf).filename().string() + "` from the template " +
+                             fs::path(templ.file).filename().string() +
+                             " (every element but <urdf> and <legs> is the template's). -->\n";
+  const size_t decl = text.find("?>");
+  text.insert(decl == std::string::npos ? 0 : text.find('\n', decl) + 1, header);
+  out.config_text = text;
+  return out;
+}
+
+}  // namespace skate::robot_init
