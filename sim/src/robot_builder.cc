@@ -223,6 +223,7 @@ BuiltRobot BuildRobot(const RobotModel& model, const SimRobotDescription& robot,
   // Skate primitives: each a link of its own on the foot's body, frame = P (the primitive's
   // principal axes, as the plugin gives its inertia in P).
   out.wheel_of_leg.assign(model.num_legs(), -1);
+  out.wheels_of_leg.assign(model.num_legs(), {});
   int link = num_joints;
   for (int l = 0; l < model.num_legs(); ++l) {
     const RobotFrame& foot = model.frames()[model.legs()[l].foot_frame];
@@ -237,6 +238,7 @@ BuiltRobot BuildRobot(const RobotModel& model, const SimRobotDescription& robot,
                          btVector3(0, 1, 0), ToBullet(Eigen::Vector3d(X_KpP.translation())),
                          btVector3(0, 0, 0), /*disableParentCollision=*/true);
         out.wheel_of_leg[l] = static_cast<int>(out.skate_links.size());
+        out.wheels_of_leg[l].push_back(static_cast<int>(out.skate_links.size()));
       } else {
         mb.setupFixed(link, btScalar(p.mass), inertia, foot.body - 1, ToBullet(R_PKp),
                       ToBullet(Eigen::Vector3d(X_KpP.translation())), btVector3(0, 0, 0));

@@ -45,6 +45,7 @@ struct BuiltRobot {
   std::vector<std::unique_ptr<ColliderFriction>> friction;
   std::vector<LinkCollider> link_colliders;  // the URDF link colliders (not the skates')
   std::vector<int> wheel_of_leg;             // index into skate_links, -1 when the leg has no wheel
+  std::vector<std::vector<int>> wheels_of_leg;  // every wheel of each leg (skate_links)
   double total_mass{0.0};
 };
 

@@ -560,7 +560,13 @@ void Simulator::UpdateGroundTruth() {
   for (int l = 0; l < model_->num_legs(); ++l) {
     const int w = m.robot.wheel_of_leg[l];
     gt.wheel_q[l] = w < 0 ? 0.0 : mb.getJointPos(m.robot.skate_links[w].link);
-    gt.wheel_qd[l] = w < 0 ? 0.0 : mb.getJointVel(m.robot.skate_links[w].link);
+    // The loaded wheel: of several, the one with the largest normal force (ties, all in the
+    // air: the encoder's).
+    int loaded = w;
+    for (int s : m.robot.wheels_of_leg[l]) {
+      if (m.skate_normal_force[s] > m.skate_normal_force[loaded]) loaded = s;
+    }
+    gt.wheel_qd[l] = w < 0 ? 0.0 : mb.getJointVel(m.robot.skate_links[loaded].link);
   }
   Eigen::Vector3d mp = Eigen::Vector3d::Zero();
   Eigen::Vector3d L = Eigen::Vector3d::Zero();

@@ -79,3 +79,9 @@ add_test(NAME regression.without_wheel_encoders
                  ${PROJECT_BINARY_DIR}/report/without_wheel_encoders ${SKATE_ENCODER_SCENARIOS})
 set_tests_properties(regression.without_wheel_encoders PROPERTIES LABELS regression TIMEOUT 900
                      RUN_SERIAL TRUE)
+
+# A skate of two wheels side by side (a test plugin): the contact metrics hold for its geometry.
+add_test(NAME regression.side_by_side_wheels
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/side_by_side_wheels.sh $<TARGET_FILE:skate>
+                 ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR})
+set_tests_properties(regression.side_by_side_wheels PROPERTIES LABELS regression TIMEOUT 300)

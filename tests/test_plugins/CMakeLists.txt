@@ -17,3 +17,7 @@ target_compile_definitions(skate_test_abi_previous PRIVATE SKATE_SDK_ABI_VERSION
 skate_add_test_plugin(skate_test_failing failing_plugins.cc)
 add_custom_target(skate_test_plugins DEPENDS skate_test_good skate_test_no_entry skate_test_abi_mismatch
                   skate_test_abi_previous skate_test_failing)
+
+# A third-party-style skate with two coaxial wheels side by side (the metrics must hold for it).
+skate_add_test_plugin(skate_test_side_by_side side_by_side_skate.cc)
+add_dependencies(skate_test_plugins skate_test_side_by_side)

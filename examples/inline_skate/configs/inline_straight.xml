@@ -4,7 +4,8 @@
      pushes with alternating claws only during pushes, and never falls. It does not yet meet the
      built-in wheel's lateral-tracking (2 cm) and lean-before-push (1 cm) criteria: the gait
      is tuned for a single wheel, and the two-wheel contact point moves between the wheels as the
-     foot pitches. The wheel-speed criterion is left out: the simulator logs one wheel per leg.
+     foot pitches. The wheel-speed criterion is left out (it was written when the simulator
+     logged a leg's last wheel; it now logs the loaded one, not yet measured with this skate).
      flat.xml is copied from the installed SDK. -->
 <skate_scenario name="inline_straight" format="1">
   <robot config="anymal_b_inline.xml"/>

@@ -58,7 +58,8 @@ inline constexpr Field kQd{"qd", Shape::kScalar, Repeat::kPerJoint};
 inline constexpr Field kTauCommanded{"tau_cmd", Shape::kScalar, Repeat::kPerJoint};
 inline constexpr Field kTauApplied{"tau", Shape::kScalar, Repeat::kPerJoint};  // after saturation
 inline constexpr Field kContact{"contact", Shape::kInteger, Repeat::kPerLeg};
-inline constexpr Field kF_Wi_I{"f_Wi_I", Shape::kVector3, Repeat::kPerLeg};    // on the robot, N
+inline constexpr Field kF_Wi_I{"f_Wi_I", Shape::kVector3, Repeat::kPerLeg};  // on the robot, N
+// The rate of the leg's wheel carrying the most load (a lifted one of several spins freely).
 inline constexpr Field kWheelQd{"wheel_qd", Shape::kScalar, Repeat::kPerLeg};  // rad/s
 // Normal force on the rolling / gliding parts (wheel, blade, foot sphere) and on the claws.
 inline constexpr Field kGlideFn{"glide_fn", Shape::kScalar, Repeat::kPerLeg};

@@ -131,8 +131,13 @@ struct GroundTruth {
   Eigen::VectorXd q, qd;                         // joints, model order
   Eigen::VectorXd tau_commanded;                 // what the drive loop asked for, N·m
   Eigen::VectorXd tau_applied;                   // after the drive's saturation, N·m
-  Eigen::VectorXd wheel_q;                       // per leg, passive wheel angle (0 if none)
-  Eigen::VectorXd wheel_qd;                      // per leg, passive wheel rate (0 if none)
+  // Per leg, the angle of the wheel carrying its encoder (the leg's last wheel primitive in the
+  // skate geometry's order; 0 if none), rad.
+  Eigen::VectorXd wheel_q;
+  // Per leg, the rate of the wheel carrying the most load this step (its only wheel on a
+  // one-wheel skate; of several, the one on the ground: a lifted wheel spins freely and says
+  // nothing about rolling), rad/s; 0 if none.
+  Eigen::VectorXd wheel_qd;
   std::vector<LegGroundTruth> legs;
   // Every contact force on the robot (skates and any other link), N.
   Eigen::Vector3d f_contact_I{Eigen::Vector3d::Zero()};
