@@ -269,7 +269,8 @@ RobotConfig LoadRobotConfig(const std::string& path) {
               {"collider_clearance", &c.collider_clearance, 0.0, 0.1},
               {"joint_limit_margin", &c.joint_limit_margin, 0.0, 0.5},
               {"min_reach_ratio", &c.min_reach_ratio, 0.0, 1.0},
-              {"standing_effort_fraction", &c.standing_effort_fraction, 0.01, 1.0}});
+              {"standing_effort_fraction", &c.standing_effort_fraction, 0.01, 1.0},
+              {"push_effort_fraction", &c.push_effort_fraction, 0.01, 1.0}});
     c.line = check->GetLineNum();
   }
 

@@ -50,40 +50,63 @@ struct LegPlace {
 
 }  // namespace
 
+namespace {
+
+// Vertical forces: Σ f = weight, Σ f (x, y) = weight · COM (x, y); least norm.
+std::vector<Eigen::Vector3d> StandingForces(const RobotModel& model, const RobotData& data,
+                                            const std::vector<Eigen::Vector3d>& p_BWi_B,
+                                            const Eigen::Vector3d& g_B) {
+  const int n_legs = model.num_legs();
+  const Eigen::Vector3d com = model.CenterOfMass(data);
+  const double weight = -model.total_mass() * g_B.z();
+  Eigen::MatrixXd A(3, n_legs);
+  for (int l = 0; l < n_legs; ++l) {
+    A.col(l) << 1.0, p_BWi_B[l].x() - com.x(), p_BWi_B[l].y() - com.y();
+  }
+  const Eigen::VectorXd f = A.transpose() * (A * A.transpose())
+                                                .completeOrthogonalDecomposition()
+                                                .solve(Eigen::Vector3d(weight, 0.0, 0.0));
+  std::vector<Eigen::Vector3d> out;
+  for (int l = 0; l < n_legs; ++l) out.emplace_back(0.0, 0.0, f[l]);
+  return out;
+}
+
+}  // namespace
+
+Eigen::VectorXd JointTorquesForForces(const RobotModel& model, const Eigen::VectorXd& q,
+                                      const std::vector<Eigen::Vector3d>& p_BWi_B,
+                                      const std::vector<Eigen::Vector3d>& f_B,
+                                      const Eigen::Vector3d& g_B) {
+  RobotData data = model.MakeData();
+  model.UpdateKinematics(Eigen::Isometry3d::Identity(), q, &data);
+  Eigen::VectorXd generalized = Eigen::VectorXd::Zero(model.num_velocities());
+  model.GravityGeneralizedForce(data, g_B, generalized);
+  Eigen::MatrixXd J(3, model.num_velocities());
+  for (int l = 0; l < model.num_legs(); ++l) {
+    const int body = model.frames()[model.legs()[l].foot_frame].body;
+    model.PointJacobian(data, body, p_BWi_B[l], J);
+    generalized += J.transpose() * f_B[l];
+  }
+  return -generalized.tail(model.num_joints());
+}
+
 Eigen::VectorXd StandingJointTorques(const RobotModel& model, const Eigen::VectorXd& q,
                                      const std::vector<Eigen::Vector3d>& p_BWi_B,
                                      const Eigen::Vector3d& g_B) {
   RobotData data = model.MakeData();
   model.UpdateKinematics(Eigen::Isometry3d::Identity(), q, &data);
-  const int n_legs = model.num_legs();
-  const Eigen::Vector3d com = model.CenterOfMass(data);
-  const double weight = -model.total_mass() * g_B.z();
-  // Vertical forces: Σ f = weight, Σ f (x, y) = weight · COM (x, y); least norm.
-  Eigen::MatrixXd A(3, n_legs);
-  for (int l = 0; l < n_legs; ++l)
-    A.col(l) << 1.0, p_BWi_B[l].x() - com.x(), p_BWi_B[l].y() - com.y();
-  const Eigen::VectorXd f = A.transpose() * (A * A.transpose())
-                                                .completeOrthogonalDecomposition()
-                                                .solve(Eigen::Vector3d(weight, 0.0, 0.0));
-  Eigen::VectorXd generalized = Eigen::VectorXd::Zero(model.num_velocities());
-  model.GravityGeneralizedForce(data, g_B, generalized);
-  Eigen::MatrixXd J(3, model.num_velocities());
-  for (int l = 0; l < n_legs; ++l) {
-    const int body = model.frames()[model.legs()[l].foot_frame].body;
-    model.PointJacobian(data, body, p_BWi_B[l], J);
-    generalized += J.transpose() * Eigen::Vector3d(0.0, 0.0, f[l]);
-  }
-  return -generalized.tail(model.num_joints());
+  return JointTorquesForForces(model, q, p_BWi_B, StandingForces(model, data, p_BWi_B, g_B), g_B);
 }
 
 SetupReport CheckPhysicalSetup(const RobotConfig& config, const RobotModel& model,
-                               const SkateGeometry& geometry) {
+                               const SkateModel& skate) {
+  const SkateGeometry& geometry = skate.Geometry();
   const SetupCheckSpec& spec = config.setup_check;
   SetupReport report;
   constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
   report.max_rolling_height = report.min_claw_clearance = report.min_collider_clearance = kNaN;
   report.min_joint_limit_distance = report.min_reach_ratio = kNaN;
-  report.max_standing_effort_fraction = kNaN;
+  report.max_standing_effort_fraction = report.max_push_effort_fraction = kNaN;
   // Worst cases: NaN (nothing measured yet) gives way to the first value.
   auto lowest = [](double* worst, double v) {
     *worst = std::isnan(*worst) ? v : std::min(*worst, v);
@@ -242,12 +265,53 @@ SetupReport CheckPhysicalSetup(const RobotConfig& config, const RobotModel& mode
       }
     }
   }
+  // A push: each leg in turn with its standing normal force and the largest horizontal force
+  // along the glide (forward or backward) that the skate's push rows allow with it.
+  if (standing) {
+    std::vector<Eigen::Vector3d> p_BWi_B;
+    for (const LegPlace& p : place) {
+      p_BWi_B.push_back(p.has_rolling ? p.p_BWi_B : Eigen::Vector3d(0, 0, ground));
+    }
+    const std::vector<Eigen::Vector3d> standing_f =
+        StandingForces(model, data, p_BWi_B, {0, 0, -9.81});
+    ContactConstraintRows rows;
+    skate.ComputeConstraintRows(LegPhase::kPush, Eigen::Matrix3d::Identity(), &rows);
+    for (int l = 0; l < n_legs; ++l) {
+      const double f_n = standing_f[l].z();
+      for (double sign : {1.0, -1.0}) {
+        // The largest f_t with G (sign f_t, 0, f_n) <= h.
+        double f_t = std::numeric_limits<double>::infinity();
+        for (int r = 0; r < rows.num_inequalities; ++r) {
+          const double g_t = sign * rows.G(r, 0);
+          if (g_t > 1e-12) f_t = std::min(f_t, (rows.h[r] - rows.G(r, 2) * f_n) / g_t);
+        }
+        if (!std::isfinite(f_t) || f_t <= 0.0) continue;  // no push along the glide
+        std::vector<Eigen::Vector3d> f = standing_f;
+        f[l].x() = sign * f_t;
+        const Eigen::VectorXd tau = JointTorquesForForces(model, q, p_BWi_B, f);
+        for (int j : model.legs()[l].joints) {
+          const RobotJoint& joint = model.joints()[j];
+          const double fraction = std::abs(tau[j]) / joint.effort;
+          highest(&report.max_push_effort_fraction, fraction);
+          if (fraction > spec.push_effort_fraction) {
+            char detail[128];
+            std::snprintf(detail, sizeof(detail),
+                          "%.4g of %.4g N·m to push with %.4g N %s at %.4g N on the claw",
+                          std::abs(tau[j]), joint.effort, f_t, sign > 0 ? "forward" : "backward",
+                          f_n);
+            add(l, "joint '" + joint.name + "' push torque / effort limit", fraction,
+                "<=", spec.push_effort_fraction, "", detail);
+          }
+        }
+      }
+    }
+  }
   return report;
 }
 
 void RequirePhysicalSetup(const ConfiguredRobot& robot) {
   const std::vector<SetupFinding> findings =
-      CheckPhysicalSetup(robot.config, *robot.model, robot.skate->Geometry()).findings;
+      CheckPhysicalSetup(robot.config, *robot.model, *robot.skate).findings;
   if (findings.empty()) return;
   std::string what = "the physical set-up fails " + std::to_string(findings.size()) +
                      " check(s) at the nominal stance (skate check lists them):";

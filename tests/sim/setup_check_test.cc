@@ -22,7 +22,7 @@ using sim::test::WriteVariant;
 
 SetupReport Check(const std::string& config) {
   const sim::test::TestRobot t = LoadTestRobot(config);
-  return CheckPhysicalSetup(t.robot.config, *t.robot.model, t.robot.skate->Geometry());
+  return CheckPhysicalSetup(t.robot.config, *t.robot.model, *t.robot.skate);
 }
 
 // How many findings name `quantity` (a substring), and that each names a leg and its line.
@@ -49,9 +49,11 @@ TEST(SetupCheck, EveryShippedRobotPassesWithItsMargins) {
     EXPECT_TRUE(r.findings.empty()) << name << "\n" << All(r);
     std::printf(
         "%s: rolling height %.4f m, claws %.4f m, colliders %.4f m, joints %.3f rad, "
-        "reach %.3f, standing %.0f %%\n",
+        "reach %.3f, standing %.0f %%, pushing %.0f %%\n",
         name, r.max_rolling_height, r.min_claw_clearance, r.min_collider_clearance,
-        r.min_joint_limit_distance, r.min_reach_ratio, 100.0 * r.max_standing_effort_fraction);
+        r.min_joint_limit_distance, r.min_reach_ratio, 100.0 * r.max_standing_effort_fraction,
+        100.0 * r.max_push_effort_fraction);
+    EXPECT_GT(r.max_push_effort_fraction, r.max_standing_effort_fraction) << name;
     EXPECT_LE(r.max_rolling_height, 1e-9) << name;  // a symmetric stance: all four on the ground
   }
 }
@@ -112,6 +114,24 @@ TEST(SetupCheck, KneesTooWeakToStandAreFound) {
   const SetupReport r = Check(WriteConfigVariant("check_weak", "anymal_b_wheels", {}, urdf));
   EXPECT_GE(Count(r, "standing torque / effort limit"), 4) << All(r);
   for (const SetupFinding& f : r.findings) EXPECT_GT(f.value, 0.6) << f.ToString();
+}
+
+// Knees strong enough to stand (standing 55 % of the effort: within 60 %) but not to push
+// with the claw's friction on top (more than 90 %).
+TEST(SetupCheck, KneesTooWeakToPushAreFound) {
+  const SetupReport strong = Check(SourcePath("configs/robots/anymal_b_wheels.xml"));
+  const double effort = 40.0 * strong.max_standing_effort_fraction / 0.55;
+  char value[32];
+  std::snprintf(value, sizeof(value), "effort=\"%.3f\"", effort);
+  const std::string urdf =
+      WriteVariant("check_weak_push", "configs/robots/anymal_b.urdf", {{"effort=\"40\"", value}});
+  const SetupReport r = Check(WriteConfigVariant("check_weak_push", "anymal_b_wheels", {}, urdf));
+  EXPECT_NEAR(r.max_standing_effort_fraction, 0.55, 1e-3);
+  EXPECT_EQ(Count(r, "standing torque"), 0) << All(r);
+  EXPECT_GE(Count(r, "push torque / effort limit"), 1) << All(r);
+  EXPECT_GT(r.max_push_effort_fraction, 0.9);
+  std::printf("effort %.2f N·m: standing %.0f %%, pushing %.0f %%\n", effort,
+              100.0 * r.max_standing_effort_fraction, 100.0 * r.max_push_effort_fraction);
 }
 
 TEST(SetupCheck, ATorsoOrLegTouchingTheGroundIsFound) {
@@ -181,7 +201,7 @@ TEST(SkateMount, TheDefaultMountLevelsPitchedAndYawedFootFrames) {
           << rotation << " leg " << l;
       EXPECT_LT((X_BFa.translation() - X_BFb.translation()).norm(), 1e-12);
     }
-    EXPECT_TRUE(CheckPhysicalSetup(t.robot.config, b, t.robot.skate->Geometry()).findings.empty());
+    EXPECT_TRUE(CheckPhysicalSetup(t.robot.config, b, *t.robot.skate).findings.empty());
   }
 }
 

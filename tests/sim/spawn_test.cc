@@ -86,7 +86,7 @@ TEST(Spawn, EveryGeneratedRobotPassesItsChecksAndStartsOnTheGround) {
       std::ofstream(config) << p.config_text;
       const test::TestRobot t = test::LoadTestRobot(config);
       const SetupReport report =
-          CheckPhysicalSetup(t.robot.config, *t.robot.model, t.robot.skate->Geometry());
+          CheckPhysicalSetup(t.robot.config, *t.robot.model, *t.robot.skate);
       EXPECT_TRUE(report.findings.empty())
           << config << (report.findings.empty() ? "" : ": " + report.findings[0].ToString());
       const Spawned s = Spawn(config, 1.0);

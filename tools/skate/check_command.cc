@@ -29,7 +29,7 @@ bool CheckRobot(const std::string& config_path) {
   PluginLoader loader;
   const ConfiguredRobot robot = ConfigureRobot(config, loader, RobotParts::kAll);
   const RobotModel& model = *robot.model;
-  const SetupReport report = CheckPhysicalSetup(config, model, robot.skate->Geometry());
+  const SetupReport report = CheckPhysicalSetup(config, model, *robot.skate);
   if (!report.findings.empty()) {
     std::fprintf(stderr, "%s: %zu physical check(s) failed at the nominal stance:\n",
                  config_path.c_str(), report.findings.size());
@@ -50,11 +50,14 @@ bool CheckRobot(const std::string& config_path) {
       report.max_rolling_height, b.stance_tolerance, report.min_claw_clearance, b.claw_clearance,
       report.min_collider_clearance, b.collider_clearance);
   std::printf(
-      "  joints     %.3f rad inside the limits (bound %.3f), reach ratio %.3f (bound "
-      "%.3f), standing torque %.0f %% of the effort limit (bound %.0f %%)\n",
+      "  joints     %.3f rad inside the limits (bound %.3f), reach ratio %.3f (bound %.3f)\n",
       report.min_joint_limit_distance, b.joint_limit_margin, report.min_reach_ratio,
-      b.min_reach_ratio, 100.0 * report.max_standing_effort_fraction,
-      100.0 * b.standing_effort_fraction);
+      b.min_reach_ratio);
+  std::printf(
+      "  torques    standing %.0f %% of the effort limit (bound %.0f %%), pushing %.0f %% "
+      "(bound %.0f %%)\n",
+      100.0 * report.max_standing_effort_fraction, 100.0 * b.standing_effort_fraction,
+      100.0 * report.max_push_effort_fraction, 100.0 * b.push_effort_fraction);
   std::printf("  rates      control %.0f Hz, physics %.0f Hz (%d physics steps per tick)\n",
               config.control_hz, config.physics_hz, config.physics_steps_per_control());
   std::printf("  dds        domain %d, profile %s\n", config.dds_domain,

@@ -13,7 +13,10 @@
 //     foot in some direction);
 //   - the joint torques that hold the weight (vertical contact forces balancing it about the
 //     centre of mass, least norm, plus the legs' own gravity) within standing_effort_fraction of
-//     the URDF's effort limits, the rest left for pushing and balance.
+//     the URDF's effort limits, the rest left for pushing and balance;
+//   - a push: each leg in turn on its claw with its standing normal force and the largest
+//     forward or backward force the skate model's push constraints allow with it (its friction
+//     pyramid), the other legs standing: the torques within push_effort_fraction of the effort.
 
 #include <string>
 #include <vector>
@@ -47,6 +50,12 @@ struct SetupFinding {
 SKATE_API Eigen::VectorXd StandingJointTorques(const RobotModel& model, const Eigen::VectorXd& q,
                                                const std::vector<Eigen::Vector3d>& p_BWi_B,
                                                const Eigen::Vector3d& g_B = {0.0, 0.0, -9.81});
+// The joint torques that hold the contact forces f_B (on the robot, one per leg, at p_BWi_B)
+// against gravity, quasi-statically: τ + Σ J_Wiᵀ f_i + τ_g = 0 on the joint rows. N·m.
+SKATE_API Eigen::VectorXd JointTorquesForForces(const RobotModel& model, const Eigen::VectorXd& q,
+                                                const std::vector<Eigen::Vector3d>& p_BWi_B,
+                                                const std::vector<Eigen::Vector3d>& f_B,
+                                                const Eigen::Vector3d& g_B = {0.0, 0.0, -9.81});
 
 // The figures behind the checks (their worst case over legs, joints and colliders), so that a
 // pass shows its margin; NaN when there is nothing to measure (e.g. a skate without claws).
@@ -58,12 +67,13 @@ struct SetupReport {
   double min_joint_limit_distance{0.0};  // rad
   double min_reach_ratio{0.0};
   double max_standing_effort_fraction{0.0};
+  double max_push_effort_fraction{0.0};
 };
 
-// Checks the robot `config` describes (its model with the skates' masses and the skate model's
-// geometry). Throws ConfigError only for an unreadable URDF collision.
+// Checks the robot `config` describes (its model with the skates' masses, and the skate model:
+// its geometry and push constraints). Throws ConfigError only for an unreadable URDF collision.
 SKATE_API SetupReport CheckPhysicalSetup(const RobotConfig& config, const RobotModel& model,
-                                         const SkateGeometry& geometry);
+                                         const SkateModel& skate);
 
 // Throws ConfigError naming the config file, the first finding's line and every finding.
 SKATE_API void RequirePhysicalSetup(const ConfiguredRobot& robot);

@@ -54,6 +54,7 @@ struct SetupCheckSpec {
   double joint_limit_margin{0.02};       // rad: nominal joint positions inside the limits by this
   double min_reach_ratio{0.1};           // σ_min / σ_max of each foot's position Jacobian
   double standing_effort_fraction{0.6};  // standing torques within this fraction of the effort
+  double push_effort_fraction{0.9};      // a push's torques within this fraction of the effort
   int line{0};                           // of <setup_check>, 0 when absent
 };
 
