@@ -116,6 +116,24 @@ const std::vector<std::string>& MetricNames() {
   return names;
 }
 
+std::string NotApplicable(const std::string& criterion, const RunInfo& info) {
+  if (!IsMin(criterion) && !IsMax(criterion)) return "";  // CheckCriteria refuses it
+  const std::string metric = criterion.substr(4);
+  static const char* const kWheel[] = {"wheel_speed_error"};
+  static const char* const kPush[] = {"claw_contact_outside_push", "claw_bite_fraction",
+                                      "com_shift_before_push", "push_alternation", "pushes"};
+  static const char* const kGlide[] = {"front_wheel_contact", "estimator_glide_velocity_rms"};
+  auto in = [&metric](const auto& list) {
+    return std::find(std::begin(list), std::end(list), metric) != std::end(list);
+  };
+  if (in(kWheel) && !(info.wheel_radius > 0.0)) return "the skate has no wheel";
+  if (in(kPush) && !(info.skating && info.has_claws)) {
+    return info.skating ? "the skate has no claw" : "the skate does not glide";
+  }
+  if (in(kGlide) && !info.skating) return "the skate does not glide";
+  return "";
+}
+
 std::vector<std::string> CheckCriterionNames(const std::vector<Criterion>& criteria,
                                              const std::string& scenario_file) {
   std::vector<std::string> problems;

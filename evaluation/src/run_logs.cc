@@ -23,8 +23,10 @@ RunInfo DescribeRobot(const ConfiguredRobot& robot) {
   }
   info.skating = robot.skate->GlidesIn(LegPhase::kStance);
   for (const RobotJoint& j : model.joints()) info.joints.push_back(j.name);
+  info.has_claws = false;
   for (const SkatePrimitive& p : robot.skate->Geometry().primitives) {
     if (p.kind == SkatePrimitive::Kind::kWheel) info.wheel_radius = p.radius;
+    if (p.kind == SkatePrimitive::Kind::kClaw) info.has_claws = true;
   }
   // Each leg's stance contact point for a base pose and joint positions, from the model and the
   // skate (one kinematics workspace, shared by the calls).

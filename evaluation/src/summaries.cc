@@ -100,6 +100,7 @@ Json ToJson(const RunSummary& s) {
   j["pass"] = s.pass;
   for (const auto& [name, value] : s.metrics) j[name] = value;
   j["failed"] = s.failed;
+  if (!s.not_applicable.empty()) j["not_applicable"] = s.not_applicable;
   j["report"] = s.report;
   return j;
 }
@@ -116,6 +117,7 @@ RunSummary ReadRunSummary(const std::string& path) {
   Get(j, "pass", &s.pass, path);
   Get(j, "failed", &s.failed, path);
   Get(j, "report", &s.report, path);
+  if (j.contains("not_applicable")) Get(j, "not_applicable", &s.not_applicable, path);
   for (const auto& [key, value] : j.items()) {
     if (value.is_number()) s.metrics[key] = value.get<double>();
   }

@@ -362,5 +362,38 @@ TEST(MetricNames, ACriterionNamingNoMetricIsFoundWithItsLine) {
       << problems[1];
 }
 
+// Which criteria apply follows from what the skate declares, by one rule.
+TEST(NotApplicable, FollowsFromTheSkatesDeclaredGeometry) {
+  RunInfo wheels;  // one wheel or several (side by side, in a row), claws, gliding
+  wheels.wheel_radius = 0.04;
+  wheels.skating = true;
+  wheels.has_claws = true;
+  RunInfo blade = wheels;
+  blade.wheel_radius = 0.0;
+  RunInfo no_claw = wheels;
+  no_claw.has_claws = false;
+  RunInfo feet;
+  feet.wheel_radius = 0.0;
+  feet.skating = false;
+  feet.has_claws = false;
+  for (const std::string& c : MetricNames()) {
+    EXPECT_EQ(NotApplicable("max_" + c, wheels), "") << c;  // a wheel skate: everything
+  }
+  EXPECT_EQ(NotApplicable("max_wheel_speed_error", blade), "the skate has no wheel");
+  EXPECT_EQ(NotApplicable("min_claw_bite_fraction", blade), "");
+  EXPECT_EQ(NotApplicable("min_claw_bite_fraction", no_claw), "the skate has no claw");
+  EXPECT_EQ(NotApplicable("max_claw_contact_outside_push", no_claw), "the skate has no claw");
+  EXPECT_EQ(NotApplicable("max_wheel_speed_error", no_claw), "");
+  EXPECT_EQ(NotApplicable("min_front_wheel_contact", feet), "the skate does not glide");
+  EXPECT_EQ(NotApplicable("min_push_alternation", feet), "the skate does not glide");
+  EXPECT_EQ(NotApplicable("max_estimator_glide_velocity_rms", feet), "the skate does not glide");
+  // What every robot has applies to every robot.
+  for (const char* c : {"min_mean_speed", "max_roll_pitch", "max_cot", "min_com_support_margin",
+                        "max_estimator_lateral_velocity_rms", "max_host_cot_error"}) {
+    EXPECT_EQ(NotApplicable(c, feet), "") << c;
+    EXPECT_EQ(NotApplicable(c, blade), "") << c;
+  }
+}
+
 }  // namespace
 }  // namespace skate::evaluation

@@ -213,13 +213,24 @@ int Evaluate(const ScenarioConfig& scenario, const ev::RunInfo& info, const std:
              double wall, bool host_fault) {
   ev::Metrics metrics;
   std::vector<ev::CriterionFailure> failures;
+  std::vector<std::string> not_applicable;
   try {
     const ev::RunLogs logs = ev::RunLogs::Load(report, info);
     metrics = ev::ComputeRunMetrics(logs, info);
     ev::WriteDerivedLog(logs, info, report + "/derived.csv");
     if (wall >= 0) metrics.values["wall_time"] = wall;
     metrics.values["host_fault"] = host_fault ? 1.0 : 0.0;
-    failures = ev::CheckCriteria(scenario.criteria, metrics, scenario.file);
+    // Only the criteria that apply to this robot's skate (ev::NotApplicable: one rule).
+    std::vector<Criterion> applicable;
+    for (const Criterion& c : scenario.criteria) {
+      const std::string why = ev::NotApplicable(c.name, info);
+      if (why.empty()) {
+        applicable.push_back(c);
+      } else {
+        not_applicable.push_back(c.name + ": " + why);
+      }
+    }
+    failures = ev::CheckCriteria(applicable, metrics, scenario.file);
   } catch (const std::invalid_argument& e) {
     std::fprintf(stderr, "skate run: %s\n", e.what());
     return runtime::kExitBadInput;
@@ -242,6 +253,7 @@ int Evaluate(const ScenarioConfig& scenario, const ev::RunInfo& info, const std:
   summary.metrics = metrics.values;
   summary.report = report;
   for (const ev::CriterionFailure& f : failures) summary.failed.push_back(f.text);
+  summary.not_applicable = not_applicable;
   if (metrics.fell) summary.failed.push_back("fell: " + metrics.fell_reason);
   if (host_fault) {
     summary.failed.push_back("the host contained a plugin fault (see host_summary.json)");

@@ -9,6 +9,7 @@
 
 #include "skate/config/scenario_config.h"
 #include "skate/evaluation/metrics.h"
+#include "skate/evaluation/run_logs.h"
 
 namespace skate::evaluation {
 
@@ -41,6 +42,12 @@ const std::vector<std::string>& MetricNames();
 // name of MetricNames() (it could never be evaluated). Empty when every name is known.
 std::vector<std::string> CheckCriterionNames(const std::vector<Criterion>& criteria,
                                              const std::string& scenario_file);
+
+// The one rule for which criteria apply to a robot, from what its skate declares (RunInfo:
+// a wheel, a claw, gliding in stance): a wheel's metrics need a wheel, the pushes' metrics a
+// claw on a gliding skate, the glide's metrics a gliding skate; everything else applies to
+// every robot. Empty when `criterion` applies, else why not ("the skate has no wheel").
+std::string NotApplicable(const std::string& criterion, const RunInfo& info);
 
 // Throws std::invalid_argument naming the scenario file and line for a criterion that is not
 // min_/max_.

@@ -29,6 +29,7 @@ struct RunInfo {
   double physics_hz{1200.0};
   double window_start{2.0};  // s: the steady-state figures use [window_start, end]
   bool skating{true};        // the skate glides in stance (wheels, blades)
+  bool has_claws{true};      // the skate's geometry declares a claw
   // Contact points of every leg in I for a base pose and joint positions (model order): the
   // walking metrics and derived.csv need them. Empty: those figures are skipped.
   std::function<void(const Eigen::Isometry3d& X_IB, const Eigen::VectorXd& q,

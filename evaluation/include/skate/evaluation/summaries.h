@@ -74,7 +74,10 @@ struct RunSummary {
   bool pass{false};
   std::map<std::string, double> metrics;  // the figures (names: configs/pass_criteria.csv)
   std::vector<std::string> failed;        // failed criteria, with value and bound
-  std::string report;                     // the report folder
+  // Criteria that do not apply to the robot's skate, with why (criteria.h: NotApplicable);
+  // written only when there are any.
+  std::vector<std::string> not_applicable;
+  std::string report;  // the report folder
 };
 
 void WriteSummary(const std::string& path, const SimSummary& summary);
