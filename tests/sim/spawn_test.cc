@@ -85,8 +85,7 @@ TEST(Spawn, EveryGeneratedRobotPassesItsChecksAndStartsOnTheGround) {
       const robot_init::Proposal p = robot_init::ProposeRobotConfig(o, config);
       std::ofstream(config) << p.config_text;
       const test::TestRobot t = test::LoadTestRobot(config);
-      const SetupReport report =
-          CheckPhysicalSetup(t.robot.config, *t.robot.model, *t.robot.skate);
+      const SetupReport report = CheckPhysicalSetup(t.robot.config, *t.robot.model, *t.robot.skate);
       EXPECT_TRUE(report.findings.empty())
           << config << (report.findings.empty() ? "" : ": " + report.findings[0].ToString());
       const Spawned s = Spawn(config, 1.0);
