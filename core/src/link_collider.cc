@@ -8,6 +8,7 @@
 #include <map>
 
 #include "skate/config/config_error.h"
+#include "urdf_pose.h"
 
 namespace skate {
 
@@ -30,15 +31,6 @@ double LinkCollider::LowestZ(const Eigen::Isometry3d& X_IBk) const {
 }
 
 namespace {
-
-Eigen::Isometry3d ToIsometry(const urdf::Pose& pose) {
-  double x, y, z, w;
-  pose.rotation.getQuaternion(x, y, z, w);
-  Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
-  X.linear() = Eigen::Quaterniond(w, x, y, z).normalized().toRotationMatrix();
-  X.translation() = Eigen::Vector3d(pose.position.x, pose.position.y, pose.position.z);
-  return X;
-}
 
 std::map<std::string, int> LinkLines(const std::string& file) {
   std::map<std::string, int> lines;
@@ -79,7 +71,7 @@ std::vector<LinkCollider> LoadLinkColliders(const std::string& file, const Robot
       c.link = l->name;
       c.body = frame.body;
       c.X_BkL = frame.X_BkF;
-      c.X_LC = ToIsometry(col->origin);
+      c.X_LC = internal::ToIsometry(col->origin);
       const urdf::Geometry& g = *col->geometry;
       switch (g.type) {
         case urdf::Geometry::BOX: {

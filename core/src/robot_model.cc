@@ -10,18 +10,10 @@
 #include "skate/config/config_error.h"
 #include "skate/config/robot_config.h"
 #include "skate/math/so3.h"
+#include "urdf_pose.h"
 
 namespace skate {
 namespace {
-
-Eigen::Isometry3d ToIsometry(const urdf::Pose& pose) {
-  double x, y, z, w;
-  pose.rotation.getQuaternion(x, y, z, w);
-  Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
-  X.linear() = Eigen::Quaterniond(w, x, y, z).normalized().toRotationMatrix();
-  X.translation() = Eigen::Vector3d(pose.position.x, pose.position.y, pose.position.z);
-  return X;
-}
 
 // Adds a rigid mass (COM p_BS, inertia I_S about the COM, both in B) to a body.
 void AddMass(RobotBody* body, double mass, const Eigen::Vector3d& p_BS,
@@ -200,7 +192,7 @@ RobotModel RobotModel::FromUrdf(const std::string& file, const std::vector<LegCo
       if (in.ixx < 0.0 || in.iyy < 0.0 || in.izz < 0.0) {
         throw ConfigError(file, line, where, "<inertia>: expected ixx, iyy, izz >= 0");
       }
-      const Eigen::Isometry3d X_BIn = lp.X_BL * ToIsometry(link->inertial->origin);
+      const Eigen::Isometry3d X_BIn = lp.X_BL * internal::ToIsometry(link->inertial->origin);
       Eigen::Matrix3d I;
       I << in.ixx, in.ixy, in.ixz, in.ixy, in.iyy, in.iyz, in.ixz, in.iyz, in.izz;
       AddMass(&temp_bodies[lp.temp_body], in.mass, X_BIn.translation(),
@@ -211,7 +203,8 @@ RobotModel RobotModel::FromUrdf(const std::string& file, const std::vector<LegCo
       const urdf::LinkConstSharedPtr child = urdf_model->getLink(joint->child_link_name);
       CheckPose(file, line_of(joint_lines, joint->name), "<joint name=\"" + joint->name + "\">",
                 joint->parent_to_joint_origin_transform, "<origin>");
-      const Eigen::Isometry3d X_BJ = lp.X_BL * ToIsometry(joint->parent_to_joint_origin_transform);
+      const Eigen::Isometry3d X_BJ =
+          lp.X_BL * internal::ToIsometry(joint->parent_to_joint_origin_transform);
       switch (joint->type) {
         case urdf::Joint::FIXED:
           place[child->name] = {lp.temp_body, X_BJ};
@@ -356,7 +349,8 @@ RobotModel RobotModel::FromUrdf(const std::string& file, const std::vector<LegCo
   // Each leg's foot frame becomes its skate mount M (the frame every skate model poses in).
   {
     RobotData data = model.MakeData();
-    model.UpdateKinematics(Eigen::Isometry3d::Identity(), model.NominalJointPositions(), &data);
+    const Eigen::VectorXd q = model.NominalJointPositions();
+    model.UpdateKinematics(Eigen::Isometry3d::Identity(), q, &data);
     std::vector<Eigen::Isometry3d> X_FM;
     for (size_t l = 0; l < legs.size(); ++l) {
       // The leg's abduction: its joints about the torso's x axis (the foot frame's own
@@ -364,7 +358,7 @@ RobotModel RobotModel::FromUrdf(const std::string& file, const std::vector<LegCo
       double roll = 0.0;
       for (int j : model.legs_[l].joints) {
         const double along_x = data.axis_I[static_cast<size_t>(j)].x();
-        if (std::abs(along_x) > kAbductionAxis) roll += along_x * model.NominalJointPositions()[j];
+        if (std::abs(along_x) > kAbductionAxis) roll += along_x * q[j];
       }
       X_FM.push_back(MountPose(legs[l].mount,
                                model.FramePose(data, model.legs_[l].foot_frame).linear(), roll));

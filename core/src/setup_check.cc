@@ -90,14 +90,6 @@ Eigen::VectorXd JointTorquesForForces(const RobotModel& model, const Eigen::Vect
   return -generalized.tail(model.num_joints());
 }
 
-Eigen::VectorXd StandingJointTorques(const RobotModel& model, const Eigen::VectorXd& q,
-                                     const std::vector<Eigen::Vector3d>& p_BWi_B,
-                                     const Eigen::Vector3d& g_B) {
-  RobotData data = model.MakeData();
-  model.UpdateKinematics(Eigen::Isometry3d::Identity(), q, &data);
-  return JointTorquesForForces(model, q, p_BWi_B, StandingForces(model, data, p_BWi_B, g_B), g_B);
-}
-
 SetupReport CheckPhysicalSetup(const RobotConfig& config, const RobotModel& model,
                                const SkateModel& skate) {
   const SkateGeometry& geometry = skate.Geometry();
@@ -146,9 +138,8 @@ SetupReport CheckPhysicalSetup(const RobotConfig& config, const RobotModel& mode
   std::vector<Eigen::Isometry3d> X_BF(static_cast<size_t>(n_legs));
   for (int l = 0; l < n_legs; ++l) {
     X_BF[l] = model.FramePose(data, model.legs()[l].foot_frame);
-    const int end = X_BF[l].translation().x() > 0.0 ? 1 : -1;
     for (const SkatePrimitive& p : geometry.primitives) {
-      if (!IsRolling(p.kind) || (p.end != 0 && p.end != end)) continue;
+      if (!IsRolling(p.kind) || !p.CarriedBy(X_BF[l].translation().x())) continue;
       const Eigen::Vector3d w = LowestPoint(p, X_BF[l] * p.X_FP);
       if (w.z() < place[l].rolling_z) {
         place[l].rolling_z = w.z();
@@ -177,9 +168,10 @@ SetupReport CheckPhysicalSetup(const RobotConfig& config, const RobotModel& mode
       add(l, "height of its rolling part above the ground", height, "<=", spec.stance_tolerance,
           "m", "the nominal joint positions leave this skate in the air");
     }
-    const int end = X_BF[l].translation().x() > 0.0 ? 1 : -1;
     for (const SkatePrimitive& p : geometry.primitives) {
-      if (p.kind != SkatePrimitive::Kind::kClaw || (p.end != 0 && p.end != end)) continue;
+      if (p.kind != SkatePrimitive::Kind::kClaw || !p.CarriedBy(X_BF[l].translation().x())) {
+        continue;
+      }
       const double clearance = p.LowestZ(X_BF[l] * p.X_FP) - ground;
       lowest(&report.min_claw_clearance, clearance);
       if (clearance < spec.claw_clearance) {
@@ -244,29 +236,9 @@ SetupReport CheckPhysicalSetup(const RobotConfig& config, const RobotModel& mode
     }
   }
 
-  // Standing torques.
-  if (standing) {
-    std::vector<Eigen::Vector3d> p_BWi_B;
-    for (const LegPlace& p : place)
-      p_BWi_B.push_back(p.has_rolling ? p.p_BWi_B : Eigen::Vector3d(0, 0, ground));
-    const Eigen::VectorXd tau = StandingJointTorques(model, q, p_BWi_B);
-    for (int l = 0; l < n_legs; ++l) {
-      for (int j : model.legs()[l].joints) {
-        const RobotJoint& joint = model.joints()[j];
-        const double fraction = std::abs(tau[j]) / joint.effort;
-        highest(&report.max_standing_effort_fraction, fraction);
-        if (fraction > spec.standing_effort_fraction) {
-          char detail[96];
-          std::snprintf(detail, sizeof(detail), "%.4g of %.4g N·m to stand", std::abs(tau[j]),
-                        joint.effort);
-          add(l, "joint '" + joint.name + "' standing torque / effort limit", fraction,
-              "<=", spec.standing_effort_fraction, "", detail);
-        }
-      }
-    }
-  }
-  // A push: each leg in turn with its standing normal force and the largest horizontal force
-  // along the glide (forward or backward) that the skate's push rows allow with it.
+  // Torques: standing, then a push (each leg in turn with its standing normal force and the
+  // largest horizontal force along the glide, forward or backward, that the skate's push rows
+  // allow with it).
   if (standing) {
     std::vector<Eigen::Vector3d> p_BWi_B;
     for (const LegPlace& p : place) {
@@ -274,6 +246,26 @@ SetupReport CheckPhysicalSetup(const RobotConfig& config, const RobotModel& mode
     }
     const std::vector<Eigen::Vector3d> standing_f =
         StandingForces(model, data, p_BWi_B, {0, 0, -9.81});
+    // Leg l's joints against `bound` of their effort; `doing` says what the torques are for.
+    auto check_effort = [&](int l, const Eigen::VectorXd& tau, const char* quantity, double bound,
+                            double* worst, const std::string& doing) {
+      for (int j : model.legs()[l].joints) {
+        const RobotJoint& joint = model.joints()[j];
+        const double fraction = std::abs(tau[j]) / joint.effort;
+        highest(worst, fraction);
+        if (fraction <= bound) continue;
+        char detail[160];
+        std::snprintf(detail, sizeof(detail), "%.4g of %.4g N·m %s", std::abs(tau[j]), joint.effort,
+                      doing.c_str());
+        add(l, "joint '" + joint.name + "' " + quantity + " / effort limit", fraction, "<=", bound,
+            "", detail);
+      }
+    };
+    const Eigen::VectorXd tau_stand = JointTorquesForForces(model, q, p_BWi_B, standing_f);
+    for (int l = 0; l < n_legs; ++l) {
+      check_effort(l, tau_stand, "standing torque", spec.standing_effort_fraction,
+                   &report.max_standing_effort_fraction, "to stand");
+    }
     ContactConstraintRows rows;
     skate.ComputeConstraintRows(LegPhase::kPush, Eigen::Matrix3d::Identity(), &rows);
     for (int l = 0; l < n_legs; ++l) {
@@ -288,21 +280,11 @@ SetupReport CheckPhysicalSetup(const RobotConfig& config, const RobotModel& mode
         if (!std::isfinite(f_t) || f_t <= 0.0) continue;  // no push along the glide
         std::vector<Eigen::Vector3d> f = standing_f;
         f[l].x() = sign * f_t;
-        const Eigen::VectorXd tau = JointTorquesForForces(model, q, p_BWi_B, f);
-        for (int j : model.legs()[l].joints) {
-          const RobotJoint& joint = model.joints()[j];
-          const double fraction = std::abs(tau[j]) / joint.effort;
-          highest(&report.max_push_effort_fraction, fraction);
-          if (fraction > spec.push_effort_fraction) {
-            char detail[128];
-            std::snprintf(detail, sizeof(detail),
-                          "%.4g of %.4g N·m to push with %.4g N %s at %.4g N on the claw",
-                          std::abs(tau[j]), joint.effort, f_t, sign > 0 ? "forward" : "backward",
-                          f_n);
-            add(l, "joint '" + joint.name + "' push torque / effort limit", fraction,
-                "<=", spec.push_effort_fraction, "", detail);
-          }
-        }
+        char doing[96];
+        std::snprintf(doing, sizeof(doing), "to push with %.4g N %s at %.4g N on the claw", f_t,
+                      sign > 0 ? "forward" : "backward", f_n);
+        check_effort(l, JointTorquesForForces(model, q, p_BWi_B, f), "push torque",
+                     spec.push_effort_fraction, &report.max_push_effort_fraction, doing);
       }
     }
   }

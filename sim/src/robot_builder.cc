@@ -1,7 +1,5 @@
 #include "robot_builder.h"
 
-#include <urdf_parser/urdf_parser.h>
-
 #include <algorithm>
 #include <cmath>
 #include <set>
@@ -158,12 +156,8 @@ void CheckPrimitive(const std::string& urdf_file, const SkatePrimitive& p) {
 
 BuiltRobot BuildRobot(const RobotModel& model, const SimRobotDescription& robot,
                       const SimOptions& options) {
+  // The URDF is valid: `model` was built from it (LoadLinkColliders reads its collisions).
   const std::string& file = robot.urdf_file;
-  const urdf::ModelInterfaceSharedPtr urdf_model = urdf::parseURDFFile(file);
-  if (!urdf_model) {
-    throw ConfigError(file, 0, "<robot>",
-                      "not a valid URDF (urdfdom rejected it; run check_urdf for details)");
-  }
   for (const SkatePrimitive& p : robot.skate.primitives) CheckPrimitive(file, p);
 
   BuiltRobot out;
@@ -222,7 +216,6 @@ BuiltRobot BuildRobot(const RobotModel& model, const SimRobotDescription& robot,
 
   // Skate primitives: each a link of its own on the foot's body, frame = P (the primitive's
   // principal axes, as the plugin gives its inertia in P).
-  out.wheel_of_leg.assign(model.num_legs(), -1);
   out.wheels_of_leg.assign(model.num_legs(), {});
   int link = num_joints;
   for (int l = 0; l < model.num_legs(); ++l) {
@@ -237,7 +230,6 @@ BuiltRobot BuildRobot(const RobotModel& model, const SimRobotDescription& robot,
         mb.setupRevolute(link, btScalar(p.mass), inertia, foot.body - 1, ToBullet(R_PKp),
                          btVector3(0, 1, 0), ToBullet(Eigen::Vector3d(X_KpP.translation())),
                          btVector3(0, 0, 0), /*disableParentCollision=*/true);
-        out.wheel_of_leg[l] = static_cast<int>(out.skate_links.size());
         out.wheels_of_leg[l].push_back(static_cast<int>(out.skate_links.size()));
       } else {
         mb.setupFixed(link, btScalar(p.mass), inertia, foot.body - 1, ToBullet(R_PKp),
@@ -302,21 +294,21 @@ BuiltRobot BuildRobot(const RobotModel& model, const SimRobotDescription& robot,
     out.colliders.push_back(std::move(collider));
     out.shapes.push_back(std::move(compounds[k]));
   }
-  // Front legs: nominal foot ahead of the base origin (for primitives on one end only).
-  std::vector<int> leg_end(static_cast<size_t>(model.num_legs()), 0);
+  // Each leg's nominal foot x in B (primitives on one end only: SkatePrimitive::CarriedBy).
+  std::vector<double> foot_x(static_cast<size_t>(model.num_legs()), 0.0);
   {
     RobotData data = model.MakeData();
     model.UpdateKinematics(Eigen::Isometry3d::Identity(), model.NominalJointPositions(), &data);
     for (int l = 0; l < model.num_legs(); ++l) {
-      const double x = model.FramePose(data, model.legs()[l].foot_frame).translation().x();
-      leg_end[static_cast<size_t>(l)] = x > 0.0 ? 1 : -1;
+      foot_x[static_cast<size_t>(l)] =
+          model.FramePose(data, model.legs()[l].foot_frame).translation().x();
     }
   }
   for (size_t s = 0; s < out.skate_links.size(); ++s) {
     SkateLink& sl = out.skate_links[s];
     const SkatePrimitive& p = robot.skate.primitives[sl.primitive];
     // Not on this leg's end: the link stays (every leg has the same links), without collider.
-    if (p.end != 0 && p.end != leg_end[static_cast<size_t>(sl.leg)]) continue;
+    if (!p.CarriedBy(foot_x[static_cast<size_t>(sl.leg)])) continue;
     out.shapes.push_back(MakeSkateShape(p));
     auto collider = std::make_unique<btMultiBodyLinkCollider>(&mb, sl.link);
     collider->setCollisionShape(out.shapes.back().get());

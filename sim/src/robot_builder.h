@@ -44,8 +44,9 @@ struct BuiltRobot {
   // The friction frame of each skate collider (its user pointer; contact_friction.h).
   std::vector<std::unique_ptr<ColliderFriction>> friction;
   std::vector<LinkCollider> link_colliders;  // the URDF link colliders (not the skates')
-  std::vector<int> wheel_of_leg;             // index into skate_links, -1 when the leg has no wheel
-  std::vector<std::vector<int>> wheels_of_leg;  // every wheel of each leg (skate_links)
+  // Every wheel of each leg (indices into skate_links), in the geometry's order; the last one
+  // carries the leg's encoder.
+  std::vector<std::vector<int>> wheels_of_leg;
   double total_mass{0.0};
 };
 

@@ -45,11 +45,6 @@ struct SetupFinding {
   std::string ToString() const;
 };
 
-// Each leg's contact point p_BWi_B and the joint torques that stand on them (the statics of
-// the nominal stance above): τ with τ + Σ J_Wiᵀ f_i + τ_g = 0 on the joint rows. N·m.
-SKATE_API Eigen::VectorXd StandingJointTorques(const RobotModel& model, const Eigen::VectorXd& q,
-                                               const std::vector<Eigen::Vector3d>& p_BWi_B,
-                                               const Eigen::Vector3d& g_B = {0.0, 0.0, -9.81});
 // The joint torques that hold the contact forces f_B (on the robot, one per leg, at p_BWi_B)
 // against gravity, quasi-statically: τ + Σ J_Wiᵀ f_i + τ_g = 0 on the joint rows. N·m.
 SKATE_API Eigen::VectorXd JointTorquesForForces(const RobotModel& model, const Eigen::VectorXd& q,

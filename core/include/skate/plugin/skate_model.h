@@ -40,6 +40,9 @@ struct SkatePrimitive {
   // the mirror image the two skating directions need.
   int end{0};
 
+  // Whether the leg whose nominal foot is at x = foot_x_B in B carries it (see `end`).
+  bool CarriedBy(double foot_x_B) const { return end == 0 || end == (foot_x_B > 0.0 ? 1 : -1); }
+
   // The lowest z in I of the primitive's surface for the pose X_IP of P (a wheel or blade: its
   // circle about P's y axis; a claw or sphere: its sphere; a mount: its origin).
   double LowestZ(const Eigen::Isometry3d& X_IP) const;
