@@ -31,12 +31,12 @@ class UdpDriverTest : public ::testing::Test {
     robot_ = std::make_unique<udp::Socket>("127.0.0.1", 0);
   }
 
-  PluginHandle<HardwareDriver> Make(const std::string& extra_params, bool lockstep = true) {
+  PluginHandle<HardwareDriver> Make(const std::string& extra_params, bool lockstep = true,
+                                    int receive_timeout_ms = 5) {
     params_ = ParameterReader::FromXmlString(
         "<driver>\n<param name=\"port\" value=\"" + std::to_string(robot_->port()) + "\"/>\n" +
-            "<param name=\"receive_timeout_ms\" value=\"5\"/>\n<param name=\"retries\" "
-            "value=\"3\"/>\n" +
-            extra_params + "</driver>",
+            "<param name=\"receive_timeout_ms\" value=\"" + std::to_string(receive_timeout_ms) +
+            "\"/>\n<param name=\"retries\" value=\"3\"/>\n" + extra_params + "</driver>",
         "driver.xml");
     auto driver = loader_.Create<HardwareDriver>("skate::hal::UdpDriver", "", "", "<driver>");
     DriverContext dc;
@@ -106,7 +106,10 @@ TEST_F(UdpDriverTest, RefusesANonLoopbackAddressAndAMissingPort) {
 }
 
 TEST_F(UdpDriverTest, LockstepRejectsShortOversizedCorruptedAndReplayedPackets) {
-  auto driver = Make("");
+  // A wait long enough that the driver never re-sends its request while the fake robot's thread
+  // is still starting on a loaded machine (a re-sent request is not the command the robot then
+  // expects: failed once with 5 ms under a parallel build).
+  auto driver = Make("", /*lockstep=*/true, /*receive_timeout_ms=*/2000);
   SensorFrame sensors;
   sensors.SizeFor(model_->num_joints());
   // Read #1 sends a state request; the fake robot answers after a flood of bad datagrams.
