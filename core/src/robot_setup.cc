@@ -1,5 +1,7 @@
 #include "skate/robot_setup.h"
 
+#include <limits>
+
 namespace skate {
 
 std::vector<FrameMass> SkateMasses(const SkateGeometry& geometry,
@@ -29,6 +31,60 @@ std::vector<Eigen::Vector3d> NominalContactPoints(const RobotModel& model,
                          .p_IWi_I);
   }
   return points;
+}
+
+double ClawTouchOffset(const RobotModel& model, const SkateModel& skate, int leg, double direction,
+                       double lowered, double clearance, double max_travel) {
+  const RobotLeg& l = model.legs()[static_cast<size_t>(leg)];
+  const int n = static_cast<int>(l.joints.size());
+  const Eigen::VectorXd nominal = model.NominalJointPositions();
+  Eigen::VectorXd q = nominal;
+  RobotData data = model.MakeData();
+  const Eigen::Vector3d n_I = Eigen::Vector3d::UnitZ();
+  model.UpdateKinematics(Eigen::Isometry3d::Identity(), q, &data);
+  const Eigen::Isometry3d X_BF0 = model.FramePose(data, l.foot_frame);
+  const double z_ground =
+      skate.ComputeContact(X_BF0, Eigen::Matrix3d::Identity(), TerrainPlane{}, LegPhase::kStance)
+          .p_IWi_I.z();
+  Eigen::VectorXd q_leg(n);
+  for (int k = 0; k < n; ++k) q_leg[k] = nominal[l.joints[static_cast<size_t>(k)]];
+  const double z_contact = z_ground + lowered;  // the base lowered: the ground nearer in B
+  // The claw's height above the rolling part's lowest point, the contact moved by d.
+  auto claw_height = [&](double d, double* height) {
+    Eigen::Vector3d p_BF_B = X_BF0.translation() + Eigen::Vector3d(direction * d, 0.0, lowered);
+    for (int it = 0; it < 3; ++it) {  // the rolling part back on the ground after the pitch
+      if (model.SolveLegIk(leg, p_BF_B, q_leg, 200) > 1e-4) return false;  // 0.1 mm
+      for (int k = 0; k < n; ++k) q[l.joints[static_cast<size_t>(k)]] = q_leg[k];
+      model.UpdateKinematics(Eigen::Isometry3d::Identity(), q, &data);
+      const Eigen::Isometry3d X_BF = model.FramePose(data, l.foot_frame);
+      const Eigen::Vector3d p_W =
+          skate.ComputeContact(X_BF, Eigen::Matrix3d::Identity(), TerrainPlane{}, LegPhase::kStance)
+              .p_IWi_I;
+      const Eigen::Vector3d p_K =
+          skate.ComputeContact(X_BF, Eigen::Matrix3d::Identity(), TerrainPlane{}, LegPhase::kPush)
+              .p_IWi_I;
+      *height = n_I.dot(p_K - p_W);
+      p_BF_B.z() += z_contact - p_W.z();
+    }
+    return true;
+  };
+  constexpr double kStep = 0.0025;  // m: a scan, then bisection to 0.1 mm
+  double h = 0.0, previous = 0.0;
+  for (double d = 0.0; d <= max_travel + 1e-12; d += kStep) {
+    if (!claw_height(d, &h)) return std::numeric_limits<double>::quiet_NaN();
+    if (h <= clearance) {
+      if (d == 0.0) return 0.0;
+      double lo = previous, hi = d;
+      while (hi - lo > 1e-4) {
+        const double mid = 0.5 * (lo + hi);
+        if (!claw_height(mid, &h)) return std::numeric_limits<double>::quiet_NaN();
+        (h <= clearance ? hi : lo) = mid;
+      }
+      return hi;
+    }
+    previous = d;
+  }
+  return std::numeric_limits<double>::quiet_NaN();
 }
 
 namespace {

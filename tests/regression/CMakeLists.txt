@@ -85,3 +85,11 @@ add_test(NAME regression.side_by_side_wheels
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/side_by_side_wheels.sh $<TARGET_FILE:skate>
                  ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR})
 set_tests_properties(regression.side_by_side_wheels PROPERTIES LABELS regression TIMEOUT 300)
+
+# Robots nobody tuned for (tests/support/quadruped_urdf.py --sample): `skate robot init` from the
+# wheel template, then wheels_straight with only the robot config changed; every one passes.
+add_test(NAME regression.generated_robots_wheels_straight
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/generated_robots.sh $<TARGET_FILE:skate>
+                 ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR} wheels_straight anymal_b_wheels)
+set_tests_properties(regression.generated_robots_wheels_straight PROPERTIES LABELS regression
+                     TIMEOUT 600)

@@ -2,8 +2,8 @@
 # wheels_straight with a test skate of two wheels side by side (tests/test_plugins): the run's
 # contact metrics hold for its geometry. The logged wheel rate of a leg is its loaded wheel's
 # (a lifted wheel spins freely): the rolling-without-slip error was 0.117 from the lifted wheel
-# before, 0.0016 from the loaded one. (The run does not yet pass every criterion: 4.7 m of the
-# 5 m, its encoder on the lifted wheel misleads the estimator; docs/bringing-your-own-robot.md.)
+# before, 0.0016 from the loaded one. (The run does not yet pass every criterion: its encoder
+# sits on the lifted wheel of two legs and misleads the estimator; docs/bringing-your-own-robot.md.)
 #   side_by_side_wheels.sh SKATE SOURCE_DIR BUILD_DIR
 set -euo pipefail
 skate=$1 source_dir=$2 build_dir=$3
@@ -21,7 +21,7 @@ d = json.load(open(sys.argv[1]))
 checks = [("fell", d.get("fell"), "==", 0.0), ("wheel_speed_error", d.get("wheel_speed_error"), "<=", 0.05),
           ("front_wheel_contact", d.get("front_wheel_contact"), ">=", 0.95),
           ("claw_bite_fraction", d.get("claw_bite_fraction"), ">=", 0.9),
-          ("distance", d.get("distance"), ">=", 4.0)]
+          ("distance", d.get("distance"), ">=", 5.0), ("mean_speed", d.get("mean_speed"), ">=", 0.30)]
 bad = 0
 for name, value, op, bound in checks:
     ok = value is not None and {"==": value == bound, "<=": value <= bound, ">=": value >= bound}[op]

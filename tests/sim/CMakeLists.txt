@@ -29,3 +29,10 @@ add_dependencies(spawn_test skate_skates)
 # (this folder's helpers configure robots through them).
 skate_add_test(setup_check_test LABEL unit SOURCES setup_check_test.cc LIBS skate::sim_physics)
 add_dependencies(setup_check_test skate_skates)
+
+# Adapting to a robot nobody tuned for: claw push starts, the planner's and controller's
+# parameters for it, and `skate robot init` writing them.
+skate_add_test(skating_adaptation_test LABEL unit SOURCES skating_adaptation_test.cc
+               LIBS skate::sim_physics skate_robot_init)
+add_dependencies(skating_adaptation_test skate_skates skate_estimators skate_planners
+                 skate_controllers skate_ekf skate_skating_planner skate_vmc)

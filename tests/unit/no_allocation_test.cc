@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <fstream>
 #include <optional>
 #include <random>
 #include <vector>
@@ -132,7 +133,7 @@ class FeedbackRobotLink final : public runtime::RobotLink {
 // robot config, over enough steps that the skating gait goes through push and swing, with a
 // scenario script that starts skating at 0.25 s.
 void CheckControlLoopAllocatesNothing(const std::string& config_file, JointMode stance_mode) {
-  const RobotConfig config = LoadRobotConfig(std::string(SKATE_SOURCE_DIR) + config_file);
+  const RobotConfig config = LoadRobotConfig(config_file);
   PluginLoader loader({SKATE_PLUGIN_BUILD_DIR});
   ConfiguredRobot robot = ConfigureRobot(config, loader, RobotParts::kAll);
   const std::int64_t steps = 1600;
@@ -203,16 +204,42 @@ void CheckControlLoopAllocatesNothing(const std::string& config_file, JointMode 
 }
 
 TEST(NoAllocation, ControlLoopSkatingStack) {
-  CheckControlLoopAllocatesNothing("/configs/robots/anymal_b_wheels.xml", JointMode::kTorque);
+  CheckControlLoopAllocatesNothing(
+      std::string(SKATE_SOURCE_DIR) + "/configs/robots/anymal_b_wheels.xml", JointMode::kTorque);
+}
+
+// What `skate robot init` adapts for a new robot: gain scales, the push from where the claw
+// meets the ground, the swing from where the skate is (its forward kinematics every swing).
+TEST(NoAllocation, ControlLoopSkatingStackAdaptedToANewRobot) {
+  std::ifstream in(std::string(SKATE_SOURCE_DIR) + "/configs/robots/anymal_b_wheels.xml");
+  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  auto replace = [&](const std::string& from, const std::string& to) {
+    const size_t at = text.find(from);
+    ASSERT_NE(at, std::string::npos) << from;
+    text.replace(at, from.size(), to);
+  };
+  replace("file=\"anymal_b.urdf\"",
+          "file=\"" + std::string(SKATE_SOURCE_DIR) + "/configs/robots/anymal_b.urdf\"");
+  replace("<planner class=\"skate::SkatingPlanner\">",
+          "<planner class=\"skate::SkatingPlanner\"><param name=\"push_start\" value=\"claw\"/>"
+          "<param name=\"swing_start_height\" value=\"measured\"/>");
+  replace("<controller class=\"skate::VmcController\">",
+          "<controller class=\"skate::VmcController\"><param name=\"force_gain_scale\" "
+          "value=\"1.2\"/><param name=\"torque_gain_scale\" value=\"0.9 1.1 1.0\"/>");
+  const std::string config = std::string(SKATE_BINARY_DIR) + "/no_allocation_adapted.xml";
+  std::ofstream(config) << text;
+  CheckControlLoopAllocatesNothing(config, JointMode::kTorque);
 }
 
 TEST(NoAllocation, ControlLoopIceStack) {
-  CheckControlLoopAllocatesNothing("/configs/robots/anymal_b_ice.xml", JointMode::kTorque);
+  CheckControlLoopAllocatesNothing(
+      std::string(SKATE_SOURCE_DIR) + "/configs/robots/anymal_b_ice.xml", JointMode::kTorque);
 }
 
 TEST(NoAllocation, ControlLoopStandStack) {
-  CheckControlLoopAllocatesNothing("/configs/robots/anymal_b_point_feet.xml",
-                                   JointMode::kPositionVelocity);
+  CheckControlLoopAllocatesNothing(
+      std::string(SKATE_SOURCE_DIR) + "/configs/robots/anymal_b_point_feet.xml",
+      JointMode::kPositionVelocity);
 }
 
 TEST(NoAllocation, SkateConstraintRows) {

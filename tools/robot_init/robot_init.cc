@@ -14,9 +14,11 @@
 #include <sstream>
 
 #include "skate/config/config_error.h"
+#include "skate/config/parameter_reader.h"
 #include "skate/config/robot_config.h"
 #include "skate/model/robot_model.h"
 #include "skate/plugin/plugin_loader.h"
+#include "skate/plugin/skate_model.h"
 #include "skate/robot_setup.h"
 
 namespace fs = std::filesystem;
@@ -103,12 +105,10 @@ std::vector<Leaf> FindLegs(const std::string& file) {
 }
 
 // The depth of the skate's rolling part below its mount, from the template's skate model.
-double SkateDepth(const RobotConfig& template_config) {
-  PluginLoader loader;
-  const ConfiguredRobot robot = ConfigureRobot(template_config, loader, RobotParts::kSkateOnly);
+double SkateDepth(const RobotConfig& template_config, const SkateModel& skate) {
   double depth = 0.0;
   bool any = false;
-  for (const SkatePrimitive& p : robot.skate->Geometry().primitives) {
+  for (const SkatePrimitive& p : skate.Geometry().primitives) {
     if (p.kind != SkatePrimitive::Kind::kWheel && p.kind != SkatePrimitive::Kind::kBlade &&
         p.kind != SkatePrimitive::Kind::kSphere) {
       continue;
@@ -121,6 +121,13 @@ double SkateDepth(const RobotConfig& template_config) {
                       "the template's skate has no rolling part (wheel, blade or foot sphere)");
   }
   return depth;
+}
+
+// The rotational inertia about the COM at the nominal stance, base frame, kg·m².
+Eigen::Matrix3d StanceInertia(const RobotModel& model) {
+  RobotData data = model.MakeData();
+  model.UpdateKinematics(Eigen::Isometry3d::Identity(), model.NominalJointPositions(), &data);
+  return model.CompositeInertia(data);
 }
 
 struct Solution {
@@ -192,6 +199,79 @@ std::string Numbers(const Eigen::VectorXd& v) {
   return s;
 }
 
+constexpr const char* kVmcController = "skate::VmcController";
+constexpr const char* kSkatingPlanner = "skate::SkatingPlanner";
+
+// Puts `lines` (commented <param> elements) first in the text's <element class="class_name">,
+// after removing the params named in `replaced` from it. False when there is no such element.
+bool InsertParams(const std::string& element_name, const std::string& class_name,
+                  const std::string& replaced, const std::string& lines, std::string* text) {
+  std::smatch m;
+  // (Class names are letters, digits, '_' and "::": nothing a regex would read as syntax.)
+  const std::regex open("<" + element_name + "\\s[^>]*?class=\"" + class_name + "\"[^>]*?(/?)>");
+  if (!std::regex_search(*text, m, open)) return false;
+  const size_t at = static_cast<size_t>(m.position(0));
+  std::string element = m.str(0);
+  size_t end = at + element.size();
+  std::string body;
+  const std::string close_tag = "</" + element_name + ">";
+  if (m[1].length() > 0) {
+    element.erase(element.size() - 2, 1);  // "/>" -> ">"
+  } else {
+    const size_t close = text->find(close_tag, end);
+    if (close == std::string::npos) return false;
+    body = text->substr(end, close - end);
+    end = close + close_tag.size();
+  }
+  body = std::regex_replace(
+      body, std::regex("\\n?[ \\t]*<param\\s+name=\"(" + replaced + ")\"[^>]*/>"), "");
+  if (body.find_first_not_of(" \t\n") == std::string::npos) body = "\n  ";
+  text->replace(at, end - at, element + lines + body + close_tag);
+  return true;
+}
+
+// The VMC's force gains scale with the mass, its torque gains with the inertia about each torso
+// axis: the closed loop of the template's robot, kept. Writes force_gain_scale and
+// torque_gain_scale into the controller element (times the template's own, if it set them).
+bool ScaleVmcGains(const RobotConfig& templ, const Proposal& p, std::string* text) {
+  const ParameterReader& params = templ.controller.params;
+  const double force = params.GetDouble("force_gain_scale", 1.0) * p.mass / p.template_mass;
+  const Eigen::Vector3d torque =
+      Eigen::Vector3d(
+          params.GetVector("torque_gain_scale", Eigen::VectorXd(Eigen::Vector3d::Ones())))
+          .cwiseProduct(p.inertia.cwiseQuotient(p.template_inertia));
+  char lines[768];
+  std::snprintf(
+      lines, sizeof(lines),
+      "\n    <!-- The gains below were tuned for the template's robot (%.2f kg, inertia\n"
+      "         about its COM %.3f %.3f %.3f kg m2 at its stance); this one has %.2f kg and\n"
+      "         %.3f %.3f %.3f: force gains x mass ratio, torque gains x inertia ratio\n"
+      "         per axis keep the torso's closed loop (written by skate robot init). -->\n"
+      "    <param name=\"force_gain_scale\" value=\"%.4f\"/>\n"
+      "    <param name=\"torque_gain_scale\" value=\"%.4f %.4f %.4f\"/>",
+      p.template_mass, p.template_inertia.x(), p.template_inertia.y(), p.template_inertia.z(),
+      p.mass, p.inertia.x(), p.inertia.y(), p.inertia.z(), force, torque.x(), torque.y(),
+      torque.z());
+  return InsertParams("controller", kVmcController, "force_gain_scale|torque_gain_scale", lines,
+                      text);
+}
+
+// The skating planner's pushes and swings follow this robot's skates rather than the template
+// robot's tuning: each push starts where the claw meets the ground (push_start claw), each swing
+// lifts from where the skate is (swing_start_height measured). On the generated sample a push
+// from the template's nominal stance bit only in its last centimetres on four robots of six,
+// and the claws dragged at the start of every swing.
+bool AdaptSkatingPlanner(std::string* text) {
+  return InsertParams(
+      "planner", kSkatingPlanner, "push_start|swing_start_height",
+      "\n    <!-- For this robot's skates rather than the template robot's tuning (written by\n"
+      "         skate robot init): each push starts where the claw meets the ground, each swing\n"
+      "         lifts from where the skate is. -->\n"
+      "    <param name=\"push_start\" value=\"claw\"/>\n"
+      "    <param name=\"swing_start_height\" value=\"measured\"/>",
+      text);
+}
+
 }  // namespace
 
 Proposal ProposeRobotConfig(const Options& o, const std::string& output_path) {
@@ -230,7 +310,9 @@ Proposal ProposeRobotConfig(const Options& o, const std::string& output_path) {
                             " side at q = 0: expected one foot per side, front and hind");
     }
   }
-  const double depth = SkateDepth(templ);
+  PluginLoader loader;
+  const ConfiguredRobot template_robot = ConfigureRobot(templ, loader, RobotParts::kSkateOnly);
+  const double depth = SkateDepth(templ, *template_robot.skate);
   // The stance: feet at their footprint; one height for all (the lowest hip's extension).
   double foot_z = std::numeric_limits<double>::infinity();
   for (size_t i = 0; i < leaves.size(); ++i) {
@@ -308,6 +390,22 @@ Proposal ProposeRobotConfig(const Options& o, const std::string& output_path) {
     out.legs.push_back(leg);
   }
 
+  // The torso's mass and inertia against the template robot's (skates on both): the template's
+  // controller gains were tuned for its robot.
+  for (const ProposedLeg& l : out.legs) {
+    LegConfig c;
+    c.name = l.name;
+    c.foot_frame = l.foot_frame;
+    c.nominal_joint_positions = l.q;
+    final_legs.push_back(c);
+  }
+  const RobotModel robot = RobotModel::FromUrdf(
+      urdf, final_legs, SkateMasses(template_robot.skate->Geometry(), final_legs));
+  out.mass = robot.total_mass();
+  out.inertia = StanceInertia(robot).diagonal();
+  out.template_mass = template_robot.model->total_mass();
+  out.template_inertia = StanceInertia(*template_robot.model).diagonal();
+
   // The config: the template's text with <urdf> and <legs> replaced.
   std::ifstream in(templ.file);
   std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
@@ -345,10 +443,19 @@ Proposal ProposeRobotConfig(const Options& o, const std::string& output_path) {
   ReplaceFirst(&text, legs_block, legs_xml.str());
   ReplaceFirst(&text, urdf_element, "<urdf file=\"" + urdf_rel + "\"/>");
   ReplaceFirst(&text, root_name, "<skate_robot name=\"" + robot_name + "\"");
-  const std::string header = "<!-- Written by `skate robot init " +
-                             fs::path(urdf).filename().string() + "` from the template " +
-                             fs::path(templ.file).filename().string() +
-                             " (every element but <urdf> and <legs> is the template's). -->\n";
+  if (templ.controller.class_name == kVmcController) {
+    out.gains_scaled = ScaleVmcGains(templ, out, &text);
+  }
+  if (templ.planner.class_name == kSkatingPlanner) {
+    out.skating_adapted = AdaptSkatingPlanner(&text);
+  }
+  const std::string header =
+      "<!-- Written by `skate robot init " + fs::path(urdf).filename().string() +
+      "` from the template " + fs::path(templ.file).filename().string() +
+      " (every element but <urdf> and <legs> is the template's" +
+      std::string(out.gains_scaled ? ", the controller's gain scales set for this robot" : "") +
+      std::string(out.skating_adapted ? ", the skating planner's push and swing starts" : "") +
+      "). -->\n";
   const size_t decl = text.find("?>");
   text.insert(decl == std::string::npos ? 0 : text.find('\n', decl) + 1, header);
   out.config_text = text;

@@ -42,6 +42,16 @@ struct Proposal {
   std::vector<ProposedLeg> legs;  // LF, RF, LH, RH
   double base_height{0.0};        // m, above flat ground at the stance
   std::string config_text;        // the robot config, commented
+  // The robot with the template's skates, and the template's robot: total mass (kg) and the
+  // diagonal of the rotational inertia about the COM at the stance, base axes (kg·m²).
+  double mass{0.0}, template_mass{0.0};
+  Eigen::Vector3d inertia{Eigen::Vector3d::Zero()}, template_inertia{Eigen::Vector3d::Zero()};
+  // The template's controller is skate::VmcController: its gain scales were written for this
+  // robot (force x mass ratio, torque x inertia ratio per axis).
+  bool gains_scaled{false};
+  // The template's planner is skate::SkatingPlanner: push_start claw and swing_start_height
+  // measured were written.
+  bool skating_adapted{false};
 };
 
 // Throws ConfigError naming the URDF or template and what is missing (not four legs, a stance

@@ -48,6 +48,13 @@ int RunRobotInit(const InitArgs& a) {
       for (Eigen::Index i = 0; i < l.q.size(); ++i) std::printf("%s%.4f", i ? " " : "", l.q[i]);
       std::printf("] rad\n");
     }
+    std::printf(
+        "  mass %.2f kg, inertia about the COM %.3f %.3f %.3f kg m2 (template %.2f kg, "
+        "%.3f %.3f %.3f)%s\n",
+        p.mass, p.inertia.x(), p.inertia.y(), p.inertia.z(), p.template_mass,
+        p.template_inertia.x(), p.template_inertia.y(), p.template_inertia.z(),
+        p.gains_scaled ? ": the controller's gains scaled by the ratios"
+                       : ": scale your controller's gains by the ratios");
   } catch (const std::exception& e) {
     std::cerr << "skate robot init: " << e.what() << "\n";
     return 1;

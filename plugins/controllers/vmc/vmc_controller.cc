@@ -63,6 +63,21 @@ class VmcController final : public MotionController {
     gains.ki_torque = Vector3(p, "ki_torque", gains.ki_torque);
     gains.kd_torque = Vector3(p, "kd_torque", gains.kd_torque);
     gains.integral_limit = p.GetDouble("integral_limit", gains.integral_limit, 0.0, 1.0);
+    // Gains tuned on one robot, kept for another: the force gains times the mass ratio and the
+    // torque gains times the inertia ratio per torso axis keep the closed loop's frequencies and
+    // damping ratios (`skate robot init` writes both from the template's robot and the new one).
+    const double force_scale = p.GetDouble("force_gain_scale", 1.0, 0.01, 100.0);
+    const Eigen::Vector3d torque_scale = Vector3(p, "torque_gain_scale", Eigen::Vector3d::Ones());
+    if (!(torque_scale.minCoeff() >= 0.01 && torque_scale.maxCoeff() <= 100.0)) {
+      throw ConfigError(p.file(), p.line(), p.owner(),
+                        "parameter 'torque_gain_scale': expected three factors in [0.01, 100]");
+    }
+    gains.kp_force *= force_scale;
+    gains.ki_force *= force_scale;
+    gains.kd_force *= force_scale;
+    gains.kp_torque = gains.kp_torque.cwiseProduct(torque_scale);
+    gains.ki_torque = gains.ki_torque.cwiseProduct(torque_scale);
+    gains.kd_torque = gains.kd_torque.cwiseProduct(torque_scale);
     virtual_model_.Configure(gains, model_->total_mass(), context.control_period);
     Eigen::Matrix<double, 6, 1> S;
     S << Vector3(p, "wrench_weight_force", Eigen::Vector3d(0.1, 1.0, 1.0)),

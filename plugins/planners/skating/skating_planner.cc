@@ -36,6 +36,9 @@ class SkatingPlanner final : public MotionPlanner {
                             std::to_string(model.num_legs()));
     }
     dt_ = context.control_period;
+    model_ = context.model;
+    skate_ = context.skate;
+    data_ = model.MakeData();
     timing_.push = p.GetDouble("push_duration", timing_.push, 0.05, 5.0, "s");
     timing_.swing = p.GetDouble("swing_duration", timing_.swing, 0.05, 5.0, "s");
     timing_.glide = p.GetDouble("glide_duration", timing_.glide, 0.0, 10.0, "s");
@@ -81,6 +84,62 @@ class SkatingPlanner final : public MotionPlanner {
     // small.
     com_forward_ = p.GetDouble("com_forward", com_forward_, -0.2, 0.2, "m");
     for (Eigen::Vector3d& p_BWi : nominal_p_BWi_) p_BWi.x() -= com_forward_;
+
+    // Where each push starts. "nominal": at the nominal stance (the shipped configs, tuned with
+    // `crouch` so that the claw bites early). "claw": where the claw meets the ground, found from
+    // the model and the skate (ClawTouchOffset); the pusher moves there while it glides just
+    // before its push, so the whole stroke pushes. On robots whose skates pitch slowly with the
+    // foot's travel, a push from the nominal stance bit only in its last centimetres, and at low
+    // speed (a short stroke) not at all.
+    // backward_push_start: the same for the front legs' pushes skating backward (a skate with
+    // claws at its toes only has none to meet the ground there).
+    auto read_push_start = [&](const char* name, const std::string& default_value) {
+      const std::string v = p.GetString(name, default_value);
+      if (v != "nominal" && v != "claw") {
+        throw ConfigError(
+            p.file(), p.line(), p.owner(),
+            std::string("parameter '") + name + "': expected nominal or claw, got '" + v + "'");
+      }
+      return v == "claw";
+    };
+    const bool forward_from_claw = read_push_start("push_start", "nominal");
+    const bool backward_from_claw = read_push_start("backward_push_start", "nominal");
+    // The swing's height from the ground (nominal, as shipped) or from where the skate is when
+    // the swing begins (measured; on robots whose skates pitch far onto their claws the claw
+    // dragged for the first 50-70 ms of every swing).
+    const std::string swing_start = p.GetString("swing_start_height", "nominal");
+    if (swing_start != "nominal" && swing_start != "measured") {
+      throw ConfigError(p.file(), p.line(), p.owner(),
+                        "parameter 'swing_start_height': expected nominal or measured, got '" +
+                            swing_start + "'");
+    }
+    swing_from_measured_height_ = swing_start == "measured";
+    for (double& d : push_offset_[0]) d = 0.0;
+    for (double& d : push_offset_[1]) d = 0.0;
+    if ((forward_from_claw || backward_from_claw) && timing_.glide < kMinPrepositionTime) {
+      throw ConfigError(p.file(), p.line(), p.owner(),
+                        "push_start claw moves each pusher to its claw during the glide before "
+                        "its push: glide_duration must be at least 0.05 s");
+    }
+    for (int backward = 0; backward < 2; ++backward) {
+      if (!(backward ? backward_from_claw : forward_from_claw)) continue;
+      for (int leg : backward ? front_ : hind_) {
+        // Skating forward the hind legs push back along the glide, backward the front legs
+        // forward.
+        const double d = ClawTouchOffset(model, *context.skate, leg, backward ? 1.0 : -1.0, crouch,
+                                         kClawClearanceAtPushStart);
+        if (!std::isfinite(d)) {
+          throw ConfigError(
+              p.file(), p.line(), p.owner(),
+              std::string(backward ? "backward_push_start" : "push_start") +
+                  " claw: the claw of leg " + model.legs()[leg].name + " does not come within " +
+                  std::to_string(static_cast<int>(kClawClearanceAtPushStart * 1e3 + 0.5)) +
+                  " mm of the ground in 0.3 m of travel " + (backward ? "forward" : "backward") +
+                  " from its nominal stance: move the claw, or set it to nominal");
+        }
+        push_offset_[backward][leg] = d;
+      }
+    }
 
     front_x_ = 0.5 * (nominal_p_BWi_[front_[0]].x() + nominal_p_BWi_[front_[1]].x());
     hind_x_ = 0.5 * (nominal_p_BWi_[hind_[0]].x() + nominal_p_BWi_[hind_[1]].x());
@@ -160,7 +219,7 @@ class SkatingPlanner final : public MotionPlanner {
     }
     const bool new_segment =
         g.segment != current_.segment || g.half_cycle_index != current_.half_cycle_index;
-    if (new_segment) BeginSegment(g, v_cmd, v_along, backward, t);
+    if (new_segment) BeginSegment(g, v_cmd, v_along, backward, state);
     current_ = g;
     const double ts = t - segment_start_;
 
@@ -206,6 +265,13 @@ class SkatingPlanner final : public MotionPlanner {
         }
       }
     }
+    if (next_pusher_ >= 0) {
+      // The next pusher glides back to where its claw meets the ground.
+      LegReference& leg = plan->legs[next_pusher_];
+      const SplinePoint x = preposition_.Evaluate(ts);
+      leg.p_BWi_C.x() = x.x;
+      leg.v_BWi_C.x() = x.v;
+    }
     if (active_leg_ >= 0) {
       LegReference& leg = plan->legs[active_leg_];
       leg.phase_progress = std::clamp(ts / g.segment_duration, 0.0, 1.0);
@@ -232,6 +298,20 @@ class SkatingPlanner final : public MotionPlanner {
   }
 
  private:
+  // Where leg i's swing point (the skate's rolling part's contact) is now, from B, in C.
+  Eigen::Vector3d MeasuredSwingPoint(const RobotState& state, int i) {
+    const Eigen::Matrix3d R_IB = state.q_IB.toRotationMatrix();
+    Eigen::Isometry3d X_IB = Eigen::Isometry3d::Identity();
+    X_IB.linear() = R_IB;  // B at the origin: positions are from B
+    model_->UpdateKinematics(X_IB, state.q, &data_);
+    const Eigen::Isometry3d X_IF = model_->FramePose(data_, model_->legs()[i].foot_frame);
+    TerrainPlane through_b = state.terrain;
+    through_b.offset = 0.0;
+    const Eigen::Vector3d p_BWi_I =
+        skate_->ComputeContact(X_IF, R_IB, through_b, LegPhase::kSwing).p_IWi_I;
+    return state.R_IC.transpose() * p_BWi_I;
+  }
+
   static Eigen::Vector3d HeadingOnTerrain(double heading, const Eigen::Vector3d& n_I) {
     const Eigen::Vector3d h(std::cos(heading), std::sin(heading), 0.0);
     Eigen::Vector3d p = h - h.dot(n_I) * n_I;
@@ -249,6 +329,7 @@ class SkatingPlanner final : public MotionPlanner {
     gait_start_ = -1.0;
     segment_start_ = state.time;
     active_leg_ = -1;
+    next_pusher_ = -1;
     step_turn_.Reset();
     initialized_ = true;
   }
@@ -270,8 +351,9 @@ class SkatingPlanner final : public MotionPlanner {
   }
 
   // Plans the leg splines of a segment that starts now.
-  void BeginSegment(const GaitPoint& g, double v_cmd, double v_along, bool backward, double t) {
-    segment_start_ = t;
+  void BeginSegment(const GaitPoint& g, double v_cmd, double v_along, bool backward,
+                    const RobotState& state) {
+    segment_start_ = state.time;
     const int* pushers = backward ? front_ : hind_;
     active_leg_ = -1;
     // The contact moves against the travel; in the torso frame a planted claw moves back at the
@@ -279,6 +361,19 @@ class SkatingPlanner final : public MotionPlanner {
     // and adds `extra` on top, set by the speed error.
     const double direction = backward ? 1.0 : -1.0;
     const double v_rel = std::clamp(v_along, 0.0, max_speed_);
+    next_pusher_ = -1;
+    if (g.half_cycle_index >= -1 &&
+        (g.segment == GaitSegment::kStartup || g.segment == GaitSegment::kGlide)) {
+      // The leg that pushes next: the first pusher at start-up, else the other side.
+      const int leg = pushers[g.segment == GaitSegment::kStartup ? 0 : 1 - g.pushing_side];
+      const double offset = push_offset_[backward][leg];
+      if (offset > 0.0) {
+        next_pusher_ = leg;
+        const double x0 = nominal_p_BWi_[leg].x();
+        preposition_ =
+            QuinticSegment({x0, 0.0, 0.0}, {x0 + direction * offset, 0.0, 0.0}, g.segment_duration);
+      }
+    }
     switch (g.segment) {
       case GaitSegment::kPush: {
         active_leg_ = pushers[g.pushing_side];
@@ -291,7 +386,8 @@ class SkatingPlanner final : public MotionPlanner {
         const double length =
             std::min(v_rel * g.segment_duration + extra, push_length_max_) * (v_cmd > 0.0);
         const double v_push = v_cmd > 0.0 ? std::min(v_rel, length / g.segment_duration) : 0.0;
-        const double x0 = nominal_p_BWi_[active_leg_].x();
+        const double x0 =
+            nominal_p_BWi_[active_leg_].x() + direction * push_offset_[backward][active_leg_];
         push_ =
             QuinticSegment({x0, direction * v_push, 0.0},
                            {x0 + direction * length, direction * v_push, 0.0}, g.segment_duration);
@@ -302,6 +398,12 @@ class SkatingPlanner final : public MotionPlanner {
         active_leg_ = pushers[g.pushing_side];
         swing_x_ = QuinticSegment(push_end_, {nominal_p_BWi_[active_leg_].x(), 0.0, 0.0},
                                   g.segment_duration);
+        // swing_start_height measured: the swing lifts from where the skate's rolling part is,
+        // not from the ground: after a push it is up by the skate's pitch onto its claw, and a
+        // swing from the ground drove the claw on into it.
+        swing_z0_ = swing_from_measured_height_ ? MeasuredSwingPoint(state, active_leg_).z() -
+                                                      nominal_p_BWi_[active_leg_].z()
+                                                : 0.0;
         {
           // The turn drags a stance skate sideways in B at -(x_P - x_G)·ω; over its stance
           // (two half-cycles less the swing) it should pass through nominal halfway.
@@ -313,7 +415,7 @@ class SkatingPlanner final : public MotionPlanner {
                                     g.segment_duration);
         }
         const double half = 0.5 * g.segment_duration;
-        swing_up_ = QuinticSegment({0.0, 0.0, 0.0}, {swing_height_, 0.0, 0.0}, half);
+        swing_up_ = QuinticSegment({swing_z0_, 0.0, 0.0}, {swing_height_, 0.0, 0.0}, half);
         swing_down_ = QuinticSegment({swing_height_, 0.0, 0.0}, {0.0, 0.0, 0.0}, half);
         break;
       }
@@ -324,6 +426,10 @@ class SkatingPlanner final : public MotionPlanner {
   }
 
   static constexpr double kMinStepTurnRate = 1e-3;  // rad/s
+  // push_start claw: the pusher stops this far above the ground (m) and has at least this long
+  // (s) to get there.
+  static constexpr double kClawClearanceAtPushStart = 0.005;
+  static constexpr double kMinPrepositionTime = 0.05;
 
   GaitTiming timing_;
   StepTurn step_turn_;
@@ -346,6 +452,15 @@ class SkatingPlanner final : public MotionPlanner {
   SplinePoint y_now_;
   GaitPoint current_;
   int active_leg_{-1};
+  int next_pusher_{-1};  // gliding to its push start this segment, or -1
+  // m along the push from the nominal contact to the push start, [forward, backward][leg]
+  double push_offset_[2][4] = {};
+  double swing_z0_{0.0};  // m: the swing point's height over nominal when the swing began
+  bool swing_from_measured_height_{false};
+  const RobotModel* model_{nullptr};
+  const SkateModel* skate_{nullptr};
+  RobotData data_;
+  QuinticSegment preposition_;
   QuinticSegment lateral_, push_, swing_x_, swing_y_, swing_up_, swing_down_;
   double front_x_{0.0}, hind_x_{0.0};  // mean x of each pair's nominal contacts in B, m
   double turn_rate_{0.0};              // yaw rate of the gliding turn this tick, rad/s

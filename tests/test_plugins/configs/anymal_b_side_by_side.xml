@@ -36,6 +36,11 @@
     <param name="claw_detection" value="force_and_geometry"/>
   </estimator>
   <planner class="skate::SkatingPlanner">
+    <!-- As `skate robot init` writes it for a skate the template was not tuned for: each push
+         starts where this skate's claw meets the ground, each swing lifts from where the skate
+         is (wheels_straight: 4.72 m at 0.259 m/s from the nominal push start; 5.61 m at 0.308). -->
+    <param name="push_start" value="claw"/>
+    <param name="swing_start_height" value="measured"/>
     <!-- Tuned for the lowest cost of transport that still passes every criterion on seeds 1-5
          with friction ±10 %: a lower swing, the torso 1.5 cm ahead of the skates' centre. -->
     <param name="swing_height" value="0.04"/>
