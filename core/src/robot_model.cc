@@ -467,19 +467,6 @@ Eigen::Vector3d RobotModel::CenterOfMass(const RobotData& d) const {
   return sum / total_mass_;
 }
 
-Eigen::Matrix3d RobotModel::CompositeInertia(const RobotData& d) const {
-  const Eigen::Vector3d p_ICom_I = CenterOfMass(d);
-  Eigen::Matrix3d I_Com_I = Eigen::Matrix3d::Zero();
-  for (size_t k = 0; k < bodies_.size(); ++k) {
-    const Eigen::Matrix3d& R_IBk = d.X_IBk[k].linear();
-    const Eigen::Vector3d r = d.p_ISk_I[k] - p_ICom_I;
-    I_Com_I +=
-        R_IBk * bodies_[k].I_S_Bk * R_IBk.transpose() +
-        bodies_[k].mass * (r.squaredNorm() * Eigen::Matrix3d::Identity() - r * r.transpose());
-  }
-  return I_Com_I;
-}
-
 void RobotModel::LegChainJacobian(
     int leg_index, const Eigen::Ref<const Eigen::VectorXd>& q_leg, Eigen::Vector3d* p_BF_B,
     Eigen::Matrix<double, 3, Eigen::Dynamic, 0, 3, kMaxLegJoints>* J) const {

@@ -119,9 +119,8 @@ double Param(const std::string& text, const std::string& name, int index = 0) {
   return v;
 }
 
-// The template's own robot at the template's stance: every ratio ≈ 1. A generated robot: the
-// written scales are its mass and inertia ratios, the skating planner's starts are set, and
-// the config configures.
+// A generated robot: the written scales are its mass and torso-inertia ratios, the skating
+// planner's starts are set, and the config configures; the template's own robot: ratios 1.
 TEST(SkatingAdaptation, RobotInitScalesTheGainsAndSetsTheStarts) {
   const std::string dir = std::string(SKATE_BINARY_DIR) + "/tests/adaptation_robots";
   const std::string command = "python3 " + SourcePath("tests/support/quadruped_urdf.py") +
@@ -181,14 +180,14 @@ TEST(SkatingAdaptation, RobotInitScalesTheGainsAndSetsTheStarts) {
     }
     EXPECT_EQ(count, 1u);
   }
-  // The template's own robot: its inertia within 5 % of the template's (the stance differs a
-  // little: extension 0.83 against the shipped joint positions).
+  // The template's own robot: every ratio 1 (the torso's inertia does not depend on the stance).
   robot_init::Options o;
   o.urdf_file = SourcePath("configs/robots/anymal_b.urdf");
   o.template_config = SourcePath("configs/robots/anymal_b_wheels.xml");
   const robot_init::Proposal self = robot_init::ProposeRobotConfig(o, dir + "/self.xml");
+  EXPECT_NEAR(self.mass / self.template_mass, 1.0, 1e-12);
   for (int a = 0; a < 3; ++a) {
-    EXPECT_NEAR(self.inertia[a] / self.template_inertia[a], 1.0, 0.05) << "axis " << a;
+    EXPECT_NEAR(self.inertia[a] / self.template_inertia[a], 1.0, 1e-12) << "axis " << a;
   }
 }
 

@@ -6,8 +6,6 @@
 #include <fstream>
 #include <random>
 
-#include <Eigen/Eigenvalues>
-
 #include "skate/config/config_error.h"
 #include "skate/config/robot_config.h"
 #include "skate/math/so3.h"
@@ -198,43 +196,6 @@ TEST(RobotModel, CenterOfMassJacobiansSumToTheWholeBody) {
   Eigen::Vector3d p = Eigen::Vector3d::Zero();
   for (int k = 0; k < model.num_bodies(); ++k) p += model.bodies()[k].mass * data.p_ISk_I[k];
   EXPECT_TRUE(model.CenterOfMass(data).isApprox(p / model.total_mass(), 1e-12));
-}
-
-// The angular momentum about the COM of the robot turning rigidly at ω is I_Com ω: each body's
-// COM velocity from its Jacobian, its own spin through its inertia.
-TEST(RobotModel, CompositeInertiaGivesTheAngularMomentumOfARigidTurn) {
-  FrameMass skate;
-  skate.frame = "LF_FOOT";
-  skate.mass = 0.8;
-  skate.p_FS_F = Eigen::Vector3d(0.02, 0.0, -0.03);
-  skate.I_S_F = Eigen::Vector3d(1e-3, 2e-3, 3e-3).asDiagonal();
-  const RobotModel model = AnymalB({skate});
-  std::mt19937 rng(21);
-  RobotData data = model.MakeData();
-  model.UpdateKinematics(RandomPose(rng), RandomJoints(model, rng), &data);
-  const Eigen::Vector3d w_IB_I(0.3, -1.1, 0.7);
-  const Eigen::Vector3d p_ICom_I = model.CenterOfMass(data);
-  Eigen::MatrixXd J(3, model.num_velocities());
-  Eigen::Vector3d h_I = Eigen::Vector3d::Zero(), v_com_I = Eigen::Vector3d::Zero();
-  std::vector<Eigen::Vector3d> v_I(static_cast<size_t>(model.num_bodies()));
-  for (int k = 0; k < model.num_bodies(); ++k) {
-    model.PointJacobian(data, k, data.p_ISk_I[k], J);
-    v_I[k] = J.middleCols<3>(3) * w_IB_I;
-    v_com_I += model.bodies()[k].mass * v_I[k] / model.total_mass();
-  }
-  for (int k = 0; k < model.num_bodies(); ++k) {
-    const Eigen::Matrix3d& R = data.X_IBk[k].linear();
-    h_I += model.bodies()[k].mass * (data.p_ISk_I[k] - p_ICom_I).cross(v_I[k] - v_com_I) +
-           R * model.bodies()[k].I_S_Bk * R.transpose() * w_IB_I;
-  }
-  const Eigen::Matrix3d I_Com_I = model.CompositeInertia(data);
-  EXPECT_TRUE((I_Com_I * w_IB_I).isApprox(h_I, 1e-10));
-  EXPECT_TRUE(I_Com_I.isApprox(I_Com_I.transpose(), 1e-12));
-  // Larger than the base's own inertia about its COM (the legs and the skate add to it).
-  const Eigen::Matrix3d& R_IB = data.X_IBk[0].linear();
-  const Eigen::Matrix3d I_base_I = R_IB * model.bodies()[0].I_S_Bk * R_IB.transpose();
-  const Eigen::Matrix3d added = I_Com_I - I_base_I;
-  EXPECT_GT(Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(added).eigenvalues().minCoeff(), 0.0);
 }
 
 TEST(RobotModel, LegIkConverges) {

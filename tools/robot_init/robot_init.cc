@@ -123,12 +123,12 @@ double SkateDepth(const RobotConfig& template_config, const SkateModel& skate) {
   return depth;
 }
 
-// The rotational inertia about the COM at the nominal stance, base frame, kg·m².
-Eigen::Matrix3d StanceInertia(const RobotModel& model) {
-  RobotData data = model.MakeData();
-  model.UpdateKinematics(Eigen::Isometry3d::Identity(), model.NominalJointPositions(), &data);
-  return model.CompositeInertia(data);
-}
+// The torso's own rotational inertia (the base body, every link fixed to it merged), about its
+// COM, base frame, kg·m². What the virtual model's torque turns at the rates its damping acts
+// on: the legs hang on joints about the roll and pitch axes (abduction, hip flexion) and do not
+// turn with it. (With the whole robot's inertia instead, a robot with narrow hips still rocked on
+// the scaled roll damping: lateral tracking 0.019 against 0.004.)
+Eigen::Matrix3d TorsoInertia(const RobotModel& model) { return model.bodies()[0].I_S_Bk; }
 
 struct Solution {
   Eigen::VectorXd q;
@@ -402,9 +402,9 @@ Proposal ProposeRobotConfig(const Options& o, const std::string& output_path) {
   const RobotModel robot = RobotModel::FromUrdf(
       urdf, final_legs, SkateMasses(template_robot.skate->Geometry(), final_legs));
   out.mass = robot.total_mass();
-  out.inertia = StanceInertia(robot).diagonal();
+  out.inertia = TorsoInertia(robot).diagonal();
   out.template_mass = template_robot.model->total_mass();
-  out.template_inertia = StanceInertia(*template_robot.model).diagonal();
+  out.template_inertia = TorsoInertia(*template_robot.model).diagonal();
 
   // The config: the template's text with <urdf> and <legs> replaced.
   std::ifstream in(templ.file);

@@ -43,7 +43,7 @@ struct Proposal {
   double base_height{0.0};        // m, above flat ground at the stance
   std::string config_text;        // the robot config, commented
   // The robot with the template's skates, and the template's robot: total mass (kg) and the
-  // diagonal of the rotational inertia about the COM at the stance, base axes (kg·m²).
+  // diagonal of the torso's (base body's) rotational inertia about its COM, base axes (kg·m²).
   double mass{0.0}, template_mass{0.0};
   Eigen::Vector3d inertia{Eigen::Vector3d::Zero()}, template_inertia{Eigen::Vector3d::Zero()};
   // The template's controller is skate::VmcController: its gain scales were written for this

@@ -49,7 +49,7 @@ int RunRobotInit(const InitArgs& a) {
       std::printf("] rad\n");
     }
     std::printf(
-        "  mass %.2f kg, inertia about the COM %.3f %.3f %.3f kg m2 (template %.2f kg, "
+        "  mass %.2f kg, torso inertia %.3f %.3f %.3f kg m2 (template %.2f kg, "
         "%.3f %.3f %.3f)%s\n",
         p.mass, p.inertia.x(), p.inertia.y(), p.inertia.z(), p.template_mass,
         p.template_inertia.x(), p.template_inertia.y(), p.template_inertia.z(),

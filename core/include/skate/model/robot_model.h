@@ -105,9 +105,6 @@ class SKATE_API RobotModel {
   void GravityGeneralizedForce(const RobotData& data, const Eigen::Vector3d& g_I,
                                Eigen::Ref<Eigen::VectorXd> out) const;
   Eigen::Vector3d CenterOfMass(const RobotData& data) const;  // p_ICom_I
-  // The whole robot's rotational inertia about its COM, in I, kg·m² (every body as posed in
-  // `data`, the mounted masses included): what a torso controller turns.
-  Eigen::Matrix3d CompositeInertia(const RobotData& data) const;
 
   // Foot-frame origin of `leg` in the base frame for that leg's joint positions.
   Eigen::Vector3d FootPositionInBase(int leg, const Eigen::Ref<const Eigen::VectorXd>& q_leg) const;
