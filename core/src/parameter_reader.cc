@@ -87,6 +87,17 @@ std::string ParameterReader::GetString(const std::string& name,
   return e == nullptr ? default_value : e->value;
 }
 
+std::string ParameterReader::GetChoice(const std::string& name, const std::string& default_value,
+                                       std::initializer_list<const char*> choices) const {
+  const std::string value = GetString(name, default_value);
+  std::string listed;
+  for (const char* c : choices) {
+    if (value == c) return value;
+    listed += (listed.empty() ? "" : ", ") + std::string(c);
+  }
+  Fail(name, "expected one of " + listed + ", got '" + value + "'");
+}
+
 Eigen::VectorXd ParameterReader::GetVector(const std::string& name, int size) const {
   const Entry* e = Find(name);
   if (e == nullptr) {

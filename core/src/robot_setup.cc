@@ -43,30 +43,33 @@ double ClawTouchOffset(const RobotModel& model, const SkateModel& skate, int leg
   const Eigen::Vector3d n_I = Eigen::Vector3d::UnitZ();
   model.UpdateKinematics(Eigen::Isometry3d::Identity(), q, &data);
   const Eigen::Isometry3d X_BF0 = model.FramePose(data, l.foot_frame);
-  const double z_ground =
-      skate.ComputeContact(X_BF0, Eigen::Matrix3d::Identity(), TerrainPlane{}, LegPhase::kStance)
-          .p_IWi_I.z();
+  auto contact = [&](const Eigen::Isometry3d& X_BF, LegPhase phase) {
+    return skate.ComputeContact(X_BF, Eigen::Matrix3d::Identity(), TerrainPlane{}, phase).p_IWi_I;
+  };
+  const Eigen::Vector3d p_BW0_B = contact(X_BF0, LegPhase::kStance);
+  // The base lowered: the ground nearer in B.
+  const Eigen::Vector3d p_BWt_B0 = p_BW0_B + Eigen::Vector3d(0.0, 0.0, lowered);
   Eigen::VectorXd q_leg(n);
   for (int k = 0; k < n; ++k) q_leg[k] = nominal[l.joints[static_cast<size_t>(k)]];
-  const double z_contact = z_ground + lowered;  // the base lowered: the ground nearer in B
-  // The claw's height above the rolling part's lowest point, the contact moved by d.
+  // The claw's height above the rolling part's contact, that contact moved by d along x of B
+  // and kept on the ground (the foot placed by IK, then corrected for the skate's pitch).
   auto claw_height = [&](double d, double* height) {
-    Eigen::Vector3d p_BF_B = X_BF0.translation() + Eigen::Vector3d(direction * d, 0.0, lowered);
-    for (int it = 0; it < 3; ++it) {  // the rolling part back on the ground after the pitch
-      if (model.SolveLegIk(leg, p_BF_B, q_leg, 200) > 1e-4) return false;  // 0.1 mm
+    const Eigen::Vector3d p_BWt_B = p_BWt_B0 + Eigen::Vector3d(direction * d, 0.0, 0.0);
+    Eigen::Vector3d p_BF_B = X_BF0.translation() + (p_BWt_B - p_BW0_B);
+    for (int it = 0; it < 8; ++it) {
+      if (model.SolveLegIk(leg, p_BF_B, q_leg, 200) > 1e-4) return false;  // 0.1 mm: out of reach
       for (int k = 0; k < n; ++k) q[l.joints[static_cast<size_t>(k)]] = q_leg[k];
       model.UpdateKinematics(Eigen::Isometry3d::Identity(), q, &data);
       const Eigen::Isometry3d X_BF = model.FramePose(data, l.foot_frame);
-      const Eigen::Vector3d p_W =
-          skate.ComputeContact(X_BF, Eigen::Matrix3d::Identity(), TerrainPlane{}, LegPhase::kStance)
-              .p_IWi_I;
-      const Eigen::Vector3d p_K =
-          skate.ComputeContact(X_BF, Eigen::Matrix3d::Identity(), TerrainPlane{}, LegPhase::kPush)
-              .p_IWi_I;
-      *height = n_I.dot(p_K - p_W);
-      p_BF_B.z() += z_contact - p_W.z();
+      const Eigen::Vector3d p_BW_B = contact(X_BF, LegPhase::kStance);
+      const Eigen::Vector3d error = p_BWt_B - p_BW_B;
+      if (error.norm() < 1e-5 || it == 7) {
+        *height = n_I.dot(contact(X_BF, LegPhase::kPush) - p_BW_B);
+        return error.norm() < 1e-4;
+      }
+      p_BF_B += error;
     }
-    return true;
+    return false;
   };
   constexpr double kStep = 0.0025;  // m: a scan, then bisection to 0.1 mm
   double h = 0.0, previous = 0.0;

@@ -12,6 +12,7 @@
 #include <map>
 #include <regex>
 #include <sstream>
+#include <stdexcept>
 
 #include "skate/config/config_error.h"
 #include "skate/config/parameter_reader.h"
@@ -223,8 +224,9 @@ bool InsertParams(const std::string& element_name, const std::string& class_name
     body = text->substr(end, close - end);
     end = close + close_tag.size();
   }
+  // Any attribute order; a <param> is always empty (robot.xsd).
   body = std::regex_replace(
-      body, std::regex("\\n?[ \\t]*<param\\s+name=\"(" + replaced + ")\"[^>]*/>"), "");
+      body, std::regex("\\n?[ \\t]*<param\\s[^>]*\\bname=\"(" + replaced + ")\"[^>]*/>"), "");
   if (body.find_first_not_of(" \t\n") == std::string::npos) body = "\n  ";
   text->replace(at, end - at, element + lines + body + close_tag);
   return true;
@@ -240,18 +242,21 @@ bool ScaleVmcGains(const RobotConfig& templ, const Proposal& p, std::string* tex
       Eigen::Vector3d(
           params.GetVector("torque_gain_scale", Eigen::VectorXd(Eigen::Vector3d::Ones())))
           .cwiseProduct(p.inertia.cwiseQuotient(p.template_inertia));
-  char lines[768];
-  std::snprintf(
+  char lines[1024];
+  const int written = std::snprintf(
       lines, sizeof(lines),
-      "\n    <!-- The gains below were tuned for the template's robot (%.2f kg, inertia\n"
-      "         about its COM %.3f %.3f %.3f kg m2 at its stance); this one has %.2f kg and\n"
-      "         %.3f %.3f %.3f: force gains x mass ratio, torque gains x inertia ratio\n"
-      "         per axis keep the torso's closed loop (written by skate robot init). -->\n"
+      "\n    <!-- The gains below were tuned for the template's robot (%.2f kg, torso inertia\n"
+      "         %.3f %.3f %.3f kg m2); this one has %.2f kg and a torso of %.3f %.3f %.3f:\n"
+      "         force gains x mass ratio, torque gains x torso inertia ratio per axis keep the\n"
+      "         torso's closed loop (written by skate robot init). -->\n"
       "    <param name=\"force_gain_scale\" value=\"%.4f\"/>\n"
       "    <param name=\"torque_gain_scale\" value=\"%.4f %.4f %.4f\"/>",
       p.template_mass, p.template_inertia.x(), p.template_inertia.y(), p.template_inertia.z(),
       p.mass, p.inertia.x(), p.inertia.y(), p.inertia.z(), force, torque.x(), torque.y(),
       torque.z());
+  if (written < 0 || written >= static_cast<int>(sizeof(lines))) {
+    throw std::logic_error("robot init: the gain-scale comment does not fit its buffer");
+  }
   return InsertParams("controller", kVmcController, "force_gain_scale|torque_gain_scale", lines,
                       text);
 }

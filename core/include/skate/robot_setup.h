@@ -37,11 +37,11 @@ SKATE_API std::vector<FrameMass> SkateMasses(const SkateGeometry& geometry,
 SKATE_API std::vector<Eigen::Vector3d> NominalContactPoints(const RobotModel& model,
                                                             const SkateModel& skate);
 
-// How far leg `leg`'s contact point must move along ±x of B (direction +1 or -1) from the
-// nominal stance, the base level and `lowered` below its nominal height (m), the rolling part
-// kept on the ground, for the skate's claw to come within `clearance` of the ground (m, ≥ 0):
-// where a push's claw meets the ground on this robot. NaN when it does not within `max_travel`
-// or the leg cannot reach.
+// How far leg `leg`'s contact point (the skate's rolling part's, on the ground) must move along
+// ±x of B (direction +1 or -1) from the nominal stance, the base level and `lowered` below its
+// nominal height (m), for the skate's push contact (ComputeContact for LegPhase::kPush: its
+// claw) to come within `clearance` of the ground (m, ≥ 0): where a push's claw meets the ground
+// on this robot. NaN when it does not within `max_travel`, or the leg cannot reach that far.
 SKATE_API double ClawTouchOffset(const RobotModel& model, const SkateModel& skate, int leg,
                                  double direction, double lowered, double clearance,
                                  double max_travel = 0.3);

@@ -69,8 +69,7 @@ class VmcController final : public MotionController {
     const double force_scale = p.GetDouble("force_gain_scale", 1.0, 0.01, 100.0);
     const Eigen::Vector3d torque_scale = Vector3(p, "torque_gain_scale", Eigen::Vector3d::Ones());
     if (!(torque_scale.minCoeff() >= 0.01 && torque_scale.maxCoeff() <= 100.0)) {
-      throw ConfigError(p.file(), p.line(), p.owner(),
-                        "parameter 'torque_gain_scale': expected three factors in [0.01, 100]");
+      p.Fail("torque_gain_scale", "expected three factors in [0.01, 100]");
     }
     gains.kp_force *= force_scale;
     gains.ki_force *= force_scale;

@@ -9,6 +9,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
@@ -93,51 +94,44 @@ class SkatingPlanner final : public MotionPlanner {
     // speed (a short stroke) not at all.
     // backward_push_start: the same for the front legs' pushes skating backward (a skate with
     // claws at its toes only has none to meet the ground there).
-    auto read_push_start = [&](const char* name, const std::string& default_value) {
-      const std::string v = p.GetString(name, default_value);
-      if (v != "nominal" && v != "claw") {
-        throw ConfigError(
-            p.file(), p.line(), p.owner(),
-            std::string("parameter '") + name + "': expected nominal or claw, got '" + v + "'");
-      }
-      return v == "claw";
-    };
-    const bool forward_from_claw = read_push_start("push_start", "nominal");
-    const bool backward_from_claw = read_push_start("backward_push_start", "nominal");
-    // The swing's height from the ground (nominal, as shipped) or from where the skate is when
-    // the swing begins (measured; on robots whose skates pitch far onto their claws the claw
-    // dragged for the first 50-70 ms of every swing).
-    const std::string swing_start = p.GetString("swing_start_height", "nominal");
-    if (swing_start != "nominal" && swing_start != "measured") {
-      throw ConfigError(p.file(), p.line(), p.owner(),
-                        "parameter 'swing_start_height': expected nominal or measured, got '" +
-                            swing_start + "'");
-    }
-    swing_from_measured_height_ = swing_start == "measured";
+    const bool forward_from_claw =
+        p.GetChoice("push_start", "nominal", {"nominal", "claw"}) == "claw";
+    const bool backward_from_claw =
+        p.GetChoice("backward_push_start", "nominal", {"nominal", "claw"}) == "claw";
+    // The swing's height from the nominal stance's contact height (nominal, as shipped) or from
+    // where the skate's rolling part is when the swing begins (measured; on robots whose skates
+    // pitch far onto their claws the claw dragged for the first 50-70 ms of every swing).
+    swing_from_measured_height_ =
+        p.GetChoice("swing_start_height", "nominal", {"nominal", "measured"}) == "measured";
     for (double& d : push_offset_[0]) d = 0.0;
     for (double& d : push_offset_[1]) d = 0.0;
     if ((forward_from_claw || backward_from_claw) && timing_.glide < kMinPrepositionTime) {
-      throw ConfigError(p.file(), p.line(), p.owner(),
-                        "push_start claw moves each pusher to its claw during the glide before "
-                        "its push: glide_duration must be at least 0.05 s");
+      p.Fail(forward_from_claw ? "push_start" : "backward_push_start",
+             "claw moves each pusher to its claw during the glide before its push: "
+             "glide_duration must be at least " +
+                 std::to_string(static_cast<int>(kMinPrepositionTime * 1e3)) + " ms");
     }
     for (int backward = 0; backward < 2; ++backward) {
       if (!(backward ? backward_from_claw : forward_from_claw)) continue;
+      const char* name = backward ? "backward_push_start" : "push_start";
+      // Skating forward the hind legs push back along the glide, backward the front legs
+      // forward. The touch point is found at the torso height the planner keeps; the offset is
+      // from the planner's stance (com_forward moves the contacts back in B).
+      const double direction = backward ? 1.0 : -1.0;
       for (int leg : backward ? front_ : hind_) {
-        // Skating forward the hind legs push back along the glide, backward the front legs
-        // forward.
-        const double d = ClawTouchOffset(model, *context.skate, leg, backward ? 1.0 : -1.0, crouch,
-                                         kClawClearanceAtPushStart);
+        const double d = ClawTouchOffset(model, *context.skate, leg, direction, -lowest - height_,
+                                         kClawClearanceAtPushStart, kMaxPushStartTravel);
         if (!std::isfinite(d)) {
-          throw ConfigError(
-              p.file(), p.line(), p.owner(),
-              std::string(backward ? "backward_push_start" : "push_start") +
-                  " claw: the claw of leg " + model.legs()[leg].name + " does not come within " +
-                  std::to_string(static_cast<int>(kClawClearanceAtPushStart * 1e3 + 0.5)) +
-                  " mm of the ground in 0.3 m of travel " + (backward ? "forward" : "backward") +
-                  " from its nominal stance: move the claw, or set it to nominal");
+          char what[256];
+          std::snprintf(what, sizeof(what),
+                        "claw: the claw of leg %s does not come within %.0f mm of the ground in "
+                        "%.2f m of travel %s from its nominal stance, or the leg cannot reach "
+                        "that far: move the claw, or set %s to nominal",
+                        model.legs()[leg].name.c_str(), kClawClearanceAtPushStart * 1e3,
+                        kMaxPushStartTravel, backward ? "forward" : "backward", name);
+          p.Fail(name, what);
         }
-        push_offset_[backward][leg] = d;
+        push_offset_[backward][leg] = std::max(d + direction * com_forward_, 0.0);
       }
     }
 
@@ -266,7 +260,7 @@ class SkatingPlanner final : public MotionPlanner {
       }
     }
     if (next_pusher_ >= 0) {
-      // The next pusher glides back to where its claw meets the ground.
+      // The next pusher glides along the push's direction to where its claw meets the ground.
       LegReference& leg = plan->legs[next_pusher_];
       const SplinePoint x = preposition_.Evaluate(ts);
       leg.p_BWi_C.x() = x.x;
@@ -428,8 +422,9 @@ class SkatingPlanner final : public MotionPlanner {
   static constexpr double kMinStepTurnRate = 1e-3;  // rad/s
   // push_start claw: the pusher stops this far above the ground (m) and has at least this long
   // (s) to get there.
-  static constexpr double kClawClearanceAtPushStart = 0.005;
+  static constexpr double kClawClearanceAtPushStart = 0.003;
   static constexpr double kMinPrepositionTime = 0.05;
+  static constexpr double kMaxPushStartTravel = 0.3;  // m: where a claw must meet the ground by
 
   GaitTiming timing_;
   StepTurn step_turn_;

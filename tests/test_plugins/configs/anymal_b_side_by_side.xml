@@ -38,7 +38,7 @@
   <planner class="skate::SkatingPlanner">
     <!-- As `skate robot init` writes it for a skate the template was not tuned for: each push
          starts where this skate's claw meets the ground, each swing lifts from where the skate
-         is (wheels_straight: 4.72 m at 0.259 m/s from the nominal push start; 5.61 m at 0.308). -->
+         is (wheels_straight: 4.72 m at 0.259 m/s from the nominal push start; 6.95 m at 0.382). -->
     <param name="push_start" value="claw"/>
     <param name="swing_start_height" value="measured"/>
     <!-- Tuned for the lowest cost of transport that still passes every criterion on seeds 1-5

@@ -5,6 +5,7 @@
 // expected. A parameter in the file that the plugin never asks for is an error too
 // (CheckAllUsed, called by the host after Configure): a misspelt name is never ignored.
 
+#include <initializer_list>
 #include <map>
 #include <memory>
 #include <optional>
@@ -40,11 +41,17 @@ class SKATE_API ParameterReader {
   int GetInt(const std::string& name, int default_value, int min, int max) const;
   bool GetBool(const std::string& name, bool default_value) const;
   std::string GetString(const std::string& name, const std::string& default_value) const;
+  // One of `choices` (the default among them); anything else fails naming the choices.
+  std::string GetChoice(const std::string& name, const std::string& default_value,
+                        std::initializer_list<const char*> choices) const;
   // Exactly `size` whitespace-separated numbers.
   Eigen::VectorXd GetVector(const std::string& name, int size) const;
   Eigen::VectorXd GetVector(const std::string& name, const Eigen::VectorXd& default_value) const;
 
   bool Has(const std::string& name) const { return entries_.count(name) != 0; }
+  // Throws ConfigError at the parameter's own line (the element's when it is absent): for a
+  // plugin's checks beyond the typed accessors'.
+  [[noreturn]] void Fail(const std::string& name, const std::string& what) const;
   // Throws ConfigError for the first parameter nobody asked for, listing the known ones.
   void CheckAllUsed() const;
 
@@ -54,7 +61,6 @@ class SKATE_API ParameterReader {
 
  private:
   const Entry* Find(const std::string& name) const;
-  [[noreturn]] void Fail(const std::string& name, const std::string& what) const;
   double ParseDouble(const std::string& name, const Entry& entry) const;
 
   std::string file_;
