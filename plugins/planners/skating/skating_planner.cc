@@ -395,9 +395,12 @@ class SkatingPlanner final : public MotionPlanner {
         // swing_start_height measured: the swing lifts from where the skate's rolling part is,
         // not from the ground: after a push it is up by the skate's pitch onto its claw, and a
         // swing from the ground drove the claw on into it.
-        swing_z0_ = swing_from_measured_height_ ? MeasuredSwingPoint(state, active_leg_).z() -
-                                                      nominal_p_BWi_[active_leg_].z()
-                                                : 0.0;
+        // (At most the apex: a skate already that high rises no further before it comes down.)
+        swing_z0_ = swing_from_measured_height_
+                        ? std::min(MeasuredSwingPoint(state, active_leg_).z() -
+                                       nominal_p_BWi_[active_leg_].z(),
+                                   swing_height_)
+                        : 0.0;
         {
           // The turn drags a stance skate sideways in B at -(x_P - x_G)·ω; over its stance
           // (two half-cycles less the swing) it should pass through nominal halfway.
