@@ -40,7 +40,6 @@ double ClawTouchOffset(const RobotModel& model, const SkateModel& skate, int leg
   const Eigen::VectorXd nominal = model.NominalJointPositions();
   Eigen::VectorXd q = nominal;
   RobotData data = model.MakeData();
-  const Eigen::Vector3d n_I = Eigen::Vector3d::UnitZ();
   model.UpdateKinematics(Eigen::Isometry3d::Identity(), q, &data);
   const Eigen::Isometry3d X_BF0 = model.FramePose(data, l.foot_frame);
   auto contact = [&](const Eigen::Isometry3d& X_BF, LegPhase phase) {
@@ -56,7 +55,7 @@ double ClawTouchOffset(const RobotModel& model, const SkateModel& skate, int leg
   auto claw_height = [&](double d, double* height) {
     const Eigen::Vector3d p_BWt_B = p_BWt_B0 + Eigen::Vector3d(direction * d, 0.0, 0.0);
     Eigen::Vector3d p_BF_B = X_BF0.translation() + (p_BWt_B - p_BW0_B);
-    for (int it = 0; it < 8; ++it) {
+    for (int it = 0;; ++it) {
       if (model.SolveLegIk(leg, p_BF_B, q_leg, 200) > 1e-4) return false;  // 0.1 mm: out of reach
       for (int k = 0; k < n; ++k) q[l.joints[static_cast<size_t>(k)]] = q_leg[k];
       model.UpdateKinematics(Eigen::Isometry3d::Identity(), q, &data);
@@ -64,12 +63,11 @@ double ClawTouchOffset(const RobotModel& model, const SkateModel& skate, int leg
       const Eigen::Vector3d p_BW_B = contact(X_BF, LegPhase::kStance);
       const Eigen::Vector3d error = p_BWt_B - p_BW_B;
       if (error.norm() < 1e-5 || it == 7) {
-        *height = n_I.dot(contact(X_BF, LegPhase::kPush) - p_BW_B);
+        *height = contact(X_BF, LegPhase::kPush).z() - p_BW_B.z();  // flat ground: along z
         return error.norm() < 1e-4;
       }
       p_BF_B += error;
     }
-    return false;
   };
   constexpr double kStep = 0.0025;  // m: a scan, then bisection to 0.1 mm
   double h = 0.0, previous = 0.0;

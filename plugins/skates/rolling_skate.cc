@@ -56,13 +56,9 @@ void RollingSkate::ConfigureCommon(const ParameterReader& params, const SkatePri
     // all: both claws on every skate; mirrored: the toe claw on the hind skates (they push
     // skating forward), the heel claw on the front ones (skating backward), so neither end of
     // a skate catches the ground when the ground's slope changes under it.
-    const std::string ends = params.GetString("claw_ends", "all");
-    if (ends == "mirrored") {
+    if (params.GetChoice("claw_ends", "all", {"all", "mirrored"}) == "mirrored") {
       geometry_.primitives.back().end = -1;
       heel.end = +1;
-    } else if (ends != "all") {
-      throw ConfigError(params.file(), params.line(), params.owner(),
-                        "param claw_ends: expected all or mirrored, got '" + ends + "'");
     }
     geometry_.primitives.push_back(heel);
   } else if (params.Has("claw_ends")) {

@@ -55,22 +55,10 @@ class EkfEstimator final : public StateEstimator {
     // with no encoder to contradict it. On ice the force never tells (geometry alone). The
     // geometry rests on the skate model's claw and glide primitives meeting the ground as
     // modelled, so it is the robot config's choice; the default is the force alone.
-    const std::string detection = p.GetString("claw_detection", "force");
-    if (detection == "force") {
-      claw_geometry_ = false;
-      claw_force_needed_ = true;
-    } else if (detection == "geometry") {
-      claw_geometry_ = true;
-      claw_force_needed_ = false;
-    } else if (detection == "force_and_geometry") {
-      claw_geometry_ = true;
-      claw_force_needed_ = true;
-    } else {
-      throw ConfigError(p.file(), p.line(), p.owner(),
-                        "parameter 'claw_detection': expected force, geometry or "
-                        "force_and_geometry, got '" +
-                            detection + "'");
-    }
+    const std::string detection =
+        p.GetChoice("claw_detection", "force", {"force", "geometry", "force_and_geometry"});
+    claw_geometry_ = detection != "force";
+    claw_force_needed_ = detection != "geometry";
     claw_contact_height_ = p.GetDouble("claw_contact_height", claw_contact_height_, -0.1, 0.1, "m");
     claw_release_height_ = p.GetDouble("claw_release_height", claw_release_height_, -0.1, 0.1, "m");
     // Yaw from the IMU's attitude output (0: off, yaw from the gyro alone). Only its drift is

@@ -396,11 +396,11 @@ class SkatingPlanner final : public MotionPlanner {
         // not from the ground: after a push it is up by the skate's pitch onto its claw, and a
         // swing from the ground drove the claw on into it.
         // (At most the apex: a skate already that high rises no further before it comes down.)
-        swing_z0_ = swing_from_measured_height_
-                        ? std::min(MeasuredSwingPoint(state, active_leg_).z() -
-                                       nominal_p_BWi_[active_leg_].z(),
-                                   swing_height_)
-                        : 0.0;
+        const double swing_z0 = swing_from_measured_height_
+                                    ? std::min(MeasuredSwingPoint(state, active_leg_).z() -
+                                                   nominal_p_BWi_[active_leg_].z(),
+                                               swing_height_)
+                                    : 0.0;
         {
           // The turn drags a stance skate sideways in B at -(x_P - x_G)·ω; over its stance
           // (two half-cycles less the swing) it should pass through nominal halfway.
@@ -412,7 +412,7 @@ class SkatingPlanner final : public MotionPlanner {
                                     g.segment_duration);
         }
         const double half = 0.5 * g.segment_duration;
-        swing_up_ = QuinticSegment({swing_z0_, 0.0, 0.0}, {swing_height_, 0.0, 0.0}, half);
+        swing_up_ = QuinticSegment({swing_z0, 0.0, 0.0}, {swing_height_, 0.0, 0.0}, half);
         swing_down_ = QuinticSegment({swing_height_, 0.0, 0.0}, {0.0, 0.0, 0.0}, half);
         break;
       }
@@ -453,7 +453,6 @@ class SkatingPlanner final : public MotionPlanner {
   int next_pusher_{-1};  // gliding to its push start this segment, or -1
   // m along the push from the nominal contact to the push start, [forward, backward][leg]
   double push_offset_[2][4] = {};
-  double swing_z0_{0.0};  // m: the swing point's height over nominal when the swing began
   bool swing_from_measured_height_{false};
   const RobotModel* model_{nullptr};
   const SkateModel* skate_{nullptr};

@@ -33,15 +33,7 @@ class WalkingPlanner final : public MotionPlanner {
     skate_ = context.skate;
     data_ = model.MakeData();
     dt_ = context.control_period;
-    const std::string gait = p.GetString("gait", "trot");
-    if (gait == "trot") {
-      trot_ = true;
-    } else if (gait == "static_walk") {
-      trot_ = false;
-    } else {
-      throw ConfigError(p.file(), p.line(), p.owner() + " <param name=\"gait\">",
-                        "expected \"trot\" or \"static_walk\", got \"" + gait + "\"");
-    }
+    trot_ = p.GetChoice("gait", "trot", {"trot", "static_walk"}) == "trot";
     swing_ = p.GetDouble("swing_duration", trot_ ? 0.25 : 0.45, 0.05, 5.0, "s");
     stance_ = p.GetDouble("double_support_duration", trot_ ? 0.04 : 0.45, 0.0, 5.0, "s");
     swing_height_ = p.GetDouble("swing_height", trot_ ? 0.08 : 0.07, 0.0, 0.3, "m");
