@@ -19,6 +19,13 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE RelWithDebInfo CACHE STRING "Build type" FORCE)
 endif()
+# -O3 rather than RelWithDebInfo's -O2: the control tick is the product (bench/control, one
+# tick 12.6 -> 11.0 us p50 on a 2-core machine from this alone; the logs are byte-identical,
+# as x86-64 without -march has no FMA to contract into). Not in the sanitizer tree, whose
+# speed is not measured.
+if(NOT SKATE_SANITIZE)
+  string(REPLACE "-O2" "-O3" CMAKE_CXX_FLAGS_RELWITHDEBINFO "${CMAKE_CXX_FLAGS_RELWITHDEBINFO}")
+endif()
 
 if(SKATE_USE_CCACHE)
   find_program(SKATE_CCACHE ccache)

@@ -5,10 +5,19 @@ namespace {
 std::string Format(const std::string& file, int line, const std::string& element,
                    const std::string& what) {
   std::string msg = file;
-  if (line > 0) msg += ":" + std::to_string(line);
+  // Appended piece by piece: `":" + std::to_string(line)` (a literal plus a temporary string)
+  // trips GCC 12's -Wrestrict false positive in C++20 at -O3, an error under -Werror.
+  if (line > 0) {
+    msg += ':';
+    msg += std::to_string(line);
+  }
   msg += ": ";
-  if (!element.empty()) msg += element + ": ";
-  return msg + what;
+  if (!element.empty()) {
+    msg += element;
+    msg += ": ";
+  }
+  msg += what;
+  return msg;
 }
 }  // namespace
 

@@ -57,7 +57,7 @@ bool Udp(const std::string& dir) {
     }
     s.imu.w_IB_B = Eigen::Vector3d(0.01, -0.02, 0.0);
     s.imu.a_IB_B = Eigen::Vector3d(0.0, 0.0, 9.81);
-    const std::string suffix = "_" + std::to_string(n);
+    const std::string suffix = std::string("_").append(std::to_string(n));  // see config_error.cc
     ok &= Write(dir + "/command" + suffix, b.data(), udp::EncodeCommand(h, c, &b));
     h.flags = udp::kFlagWatchdogDamping;
     ok &= Write(dir + "/state" + suffix, b.data(), udp::EncodeState(h, s, &b));
