@@ -42,10 +42,12 @@ bool QpProblem::Resize(int n, int me, int mi) {
 namespace {
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
-// Rotates (a, b) to (h, 0); returns false when b is already zero.
+// Rotates (a, b) to (h, 0); returns false when b is already zero. sqrt(a² + b²), not
+// std::hypot: the entries are the factors of a well-scaled Hessian, far from overflow, and
+// glibc's hypot (scaled against it) was 4 % of a control tick.
 inline bool Givens(double a, double b, double* c, double* s, double* h) {
   if (b == 0.0) return false;
-  *h = std::hypot(a, b);
+  *h = std::sqrt(a * a + b * b);
   *c = a / *h;
   *s = b / *h;
   return true;

@@ -421,12 +421,19 @@ void RobotModel::UpdateKinematics(const Eigen::Isometry3d& X_IB,
                                   const Eigen::Ref<const Eigen::VectorXd>& q, RobotData* d) const {
   d->X_IB = X_IB;
   d->X_IBk[0] = X_IB;
+  // Rotations and translations multiplied apart: Eigen's product of two Isometry3d is a full
+  // 4 × 4 one, and this loop runs several times per control tick.
   for (size_t j = 0; j < joints_.size(); ++j) {
     const RobotJoint& joint = joints_[j];
-    const Eigen::Isometry3d X_IJ = d->X_IBk[joint.parent] * joint.X_PJ;
-    d->X_IBk[joint.body] = X_IJ * Eigen::AngleAxisd(q[static_cast<Eigen::Index>(j)], joint.axis_J);
-    d->axis_I[j] = X_IJ.linear() * joint.axis_J;
-    d->p_IJ_I[j] = X_IJ.translation();
+    const Eigen::Isometry3d& X_IP = d->X_IBk[joint.parent];
+    const Eigen::Matrix3d R_IJ = X_IP.linear() * joint.X_PJ.linear();
+    const Eigen::Vector3d p_IJ_I = X_IP.translation() + X_IP.linear() * joint.X_PJ.translation();
+    Eigen::Isometry3d& X_IBk = d->X_IBk[joint.body];
+    X_IBk.linear() =
+        R_IJ * Eigen::AngleAxisd(q[static_cast<Eigen::Index>(j)], joint.axis_J).toRotationMatrix();
+    X_IBk.translation() = p_IJ_I;
+    d->axis_I[j] = R_IJ * joint.axis_J;
+    d->p_IJ_I[j] = p_IJ_I;
   }
   for (size_t k = 0; k < bodies_.size(); ++k) d->p_ISk_I[k] = d->X_IBk[k] * bodies_[k].p_BkS_Bk;
 }

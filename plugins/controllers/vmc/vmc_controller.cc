@@ -148,9 +148,12 @@ class VmcController final : public MotionController {
       contact_of_leg_[i] = num_contacts++;
       if (!splits_glide_) continue;
       model.PointJacobian(data_, model.frames()[leg.foot_frame].body, p_IWi_I_[i], J_);
+      StoreLegJacobian(i);
       const Eigen::Vector3d s_C = R_CT_[i].col(0);
       Eigen::Vector3d v_BWi_I = state.w_IB_I.cross(p_IWi_I_[i] - state.p_IB_I);
-      for (int j : leg.joints) v_BWi_I += J_.col(6 + j) * state.qd[j];
+      for (size_t k = 0; k < leg.joints.size(); ++k) {
+        v_BWi_I += J_leg_I_[i].col(static_cast<Eigen::Index>(k)) * state.qd[leg.joints[k]];
+      }
       const Eigen::Vector3d v_BWi_C = R_CI * v_BWi_I;
       const bool push = phase == LegPhase::kPush;
       lambda_m_[i] = -(push ? kp_push_ : kp_glide_) * s_C.dot(leg_ref.p_BWi_C - p_BWi_C) -
@@ -175,7 +178,12 @@ class VmcController final : public MotionController {
         continue;
       }
       Eigen::Vector3d lambda_C = distribution_.force(contact_of_leg_[i]);
-      model.PointJacobian(data_, body, p_IWi_I_[i], J_);
+      // The contact's Jacobian at the same point and pose as in the loop above (kept there
+      // when the skate splits its force).
+      if (!splits_glide_) {
+        model.PointJacobian(data_, body, p_IWi_I_[i], J_);
+        StoreLegJacobian(i);
+      }
       if (splits_glide_) {
         const Eigen::Vector3d s_C = R_CT_[i].col(0);
         const double lambda_m = lambda_m_[i];
@@ -192,8 +200,9 @@ class VmcController final : public MotionController {
         }
       }
       const Eigen::Vector3d lambda_I = R_IC * lambda_C;
-      for (int j : leg.joints) {
-        tau_[j] -= J_.col(6 + j).dot(lambda_I);
+      for (size_t k = 0; k < leg.joints.size(); ++k) {
+        const int j = leg.joints[k];
+        tau_[j] -= J_leg_I_[i].col(static_cast<Eigen::Index>(k)).dot(lambda_I);
         const double limit = model.joints()[j].effort;
         command->mode[j] = JointMode::kTorque;
         command->tau_ff[j] = std::clamp(tau_[j], -limit, limit);
@@ -204,6 +213,14 @@ class VmcController final : public MotionController {
   }
 
  private:
+  // Keeps leg i's joint columns of J_ (the contact point's Jacobian, in I).
+  void StoreLegJacobian(int i) {
+    const RobotLeg& leg = model_->legs()[i];
+    for (size_t k = 0; k < leg.joints.size(); ++k) {
+      J_leg_I_[i].col(static_cast<Eigen::Index>(k)) = J_.col(6 + leg.joints[k]);
+    }
+  }
+
   // Joint position/velocity tracking of the swing reference through DLS IK, with the leg's
   // gravity torques as feed-forward.
   void SwingLeg(int i, const RobotState& state, const Eigen::Isometry3d& X_IB,
@@ -251,6 +268,7 @@ class VmcController final : public MotionController {
   Eigen::VectorXd tau_;
   Eigen::Vector3d gravity_I_{0.0, 0.0, -9.81};
   Eigen::Vector3d p_IWi_I_[kMaxLegs];
+  Eigen::Matrix<double, 3, kMaxLegJoints> J_leg_I_[kMaxLegs];  // contact Jacobians, leg columns
   Eigen::Matrix3d R_CT_[kMaxLegs];
   ContactConstraintRows rows_[kMaxLegs];
   int contact_of_leg_[kMaxLegs] = {};

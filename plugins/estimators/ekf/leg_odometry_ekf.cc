@@ -13,7 +13,8 @@ constexpr int kP = 0, kV = 3, kTheta = 6, kBa = 9, kBg = 12;
 
 // P ← P − K Lᵀ for n×m K and L (the covariance update K H P with H P = Lᵀ), a column at a
 // time: each column of P less a combination of K's m columns, one vectorised pass (Eigen's
-// general products of these dynamic-size blocks cost more to set up than they compute).
+// general products of these dynamic-size blocks cost more to set up than they compute). K Lᵀ =
+// L S⁻¹ Lᵀ is symmetric, so only the lower triangle is computed and mirrored: half the work.
 template <int M>
 void SubtractOuter(const Eigen::Matrix<double, Eigen::Dynamic, M, 0, kMaxState, M>& K,
                    const Eigen::Matrix<double, Eigen::Dynamic, M, 0, kMaxState, M>& L,
@@ -104,33 +105,37 @@ void LegOdometryEkf::Predict(const Eigen::Vector3d& f_meas_B, const Eigen::Vecto
   const Eigen::Quaterniond q(R_);
   R_ = q.normalized().toRotationMatrix();
 
-  // P' = F P Fᵀ + Q = F (F P)ᵀ + Q (P symmetric), applying F's changed rows only: the rows of
-  // δp, δv, δθ and of each gliding foot.
-  auto apply_rows = [&](StateCov& M) {  // M ← F M, in place
-    top_ = M.topRows(15);
-    M.middleRows<3>(kP) = top_.middleRows<3>(kP) + dt * top_.middleRows<3>(kV);
-    // 3×3 by 3×n: coefficient by coefficient (Eigen's general product costs more to set up
-    // for these than it computes).
-    M.middleRows<3>(kV) = top_.middleRows<3>(kV) +
-                          A_vtheta.lazyProduct(top_.middleRows<3>(kTheta)) +
-                          A_vba.lazyProduct(top_.middleRows<3>(kBa));
-    M.middleRows<3>(kTheta) =
-        A_thetatheta.lazyProduct(top_.middleRows<3>(kTheta)) - dt * top_.middleRows<3>(kBg);
-    for (int g = 0; g < gliding; ++g) {
-      const GlideRows& r = glide_rows_[g];
-      M.middleRows<3>(Foot(r.leg)) += r.F_v.lazyProduct(top_.middleRows<3>(kV)) +
-                                      r.F_theta.lazyProduct(top_.middleRows<3>(kTheta));
-    }
-  };
-  apply_rows(P_);             // F P
-  scratch_ = P_.transpose();  // P Fᵀ
-  apply_rows(scratch_);       // F P Fᵀ
-  // Symmetric again (round-off of the two passes and of the updates since the last tick; the
-  // updates leave it to here), then Q, which is block-diagonal.
-  for (int j = 0; j < n_; ++j) {
-    for (int i = j + 1; i < n_; ++i) P_(i, j) = P_(j, i) = 0.5 * (scratch_(i, j) + scratch_(j, i));
-    P_(j, j) = scratch_(j, j);
+  // P' = F P Fᵀ + Q, applying F's changed rows only (the rows of δp, δv, δθ and of each
+  // gliding foot): first to P's rows (F P), then to its columns ((F P) Fᵀ), each pass down
+  // contiguous columns, with no transposed copy.
+  top_ = P_.topRows(15);  // F P
+  P_.middleRows<3>(kP) = top_.middleRows<3>(kP) + dt * top_.middleRows<3>(kV);
+  // 3×3 by 3×n: coefficient by coefficient (Eigen's general product costs more to set up for
+  // these than it computes).
+  P_.middleRows<3>(kV) = top_.middleRows<3>(kV) + A_vtheta.lazyProduct(top_.middleRows<3>(kTheta)) +
+                         A_vba.lazyProduct(top_.middleRows<3>(kBa));
+  P_.middleRows<3>(kTheta) =
+      A_thetatheta.lazyProduct(top_.middleRows<3>(kTheta)) - dt * top_.middleRows<3>(kBg);
+  for (int g = 0; g < gliding; ++g) {
+    const GlideRows& r = glide_rows_[g];
+    P_.middleRows<3>(Foot(r.leg)) += r.F_v.lazyProduct(top_.middleRows<3>(kV)) +
+                                     r.F_theta.lazyProduct(top_.middleRows<3>(kTheta));
   }
+  left_ = P_.leftCols(15);  // (F P) Fᵀ
+  P_.middleCols<3>(kP) = left_.middleCols<3>(kP) + dt * left_.middleCols<3>(kV);
+  P_.middleCols<3>(kV) = left_.middleCols<3>(kV) +
+                         left_.middleCols<3>(kTheta).lazyProduct(A_vtheta.transpose()) +
+                         left_.middleCols<3>(kBa).lazyProduct(A_vba.transpose());
+  P_.middleCols<3>(kTheta) = left_.middleCols<3>(kTheta).lazyProduct(A_thetatheta.transpose()) -
+                             dt * left_.middleCols<3>(kBg);
+  for (int g = 0; g < gliding; ++g) {
+    const GlideRows& r = glide_rows_[g];
+    P_.middleCols<3>(Foot(r.leg)) += left_.middleCols<3>(kV).lazyProduct(r.F_v.transpose()) +
+                                     left_.middleCols<3>(kTheta).lazyProduct(r.F_theta.transpose());
+  }
+  // Symmetric again (the round-off of the two passes): the lower triangle mirrored. Then Q,
+  // which is block-diagonal.
+  P_.triangularView<Eigen::StrictlyUpper>() = P_.transpose();
   P_.diagonal().segment<3>(kV).array() += noise_.accelerometer * noise_.accelerometer * dt;
   P_.diagonal().segment<3>(kTheta).array() += noise_.gyro * noise_.gyro * dt;
   P_.diagonal().segment<3>(kBa).array() +=

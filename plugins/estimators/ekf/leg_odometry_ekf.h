@@ -83,8 +83,10 @@ class LegOdometryEkf {
   Eigen::Vector3d p_, v_, b_a_, b_g_;
   Eigen::Matrix3d R_;
   Eigen::Vector3d feet_[kMaxLegs];
-  StateCov P_, scratch_;
+  StateCov P_;
+  // F P's and (F P) Fᵀ's inputs (Predict).
   Eigen::Matrix<double, 15, Eigen::Dynamic, 0, 15, kMaxState> top_;
+  Eigen::Matrix<double, Eigen::Dynamic, 15, 0, kMaxState, 15> left_;
   // A gliding contact's rows of F (Predict).
   struct GlideRows {
     int leg{0};
