@@ -25,6 +25,11 @@ endif()
 # speed is not measured.
 if(NOT SKATE_SANITIZE)
   string(REPLACE "-O2" "-O3" CMAKE_CXX_FLAGS_RELWITHDEBINFO "${CMAKE_CXX_FLAGS_RELWITHDEBINFO}")
+  # The libraries' own calls need not go through the PLT (they are not interposed): GCC may
+  # then inline across them, as clang does by default. 2-3 % of a tick; numerics unchanged.
+  if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+    add_compile_options(-fno-semantic-interposition)
+  endif()
 endif()
 
 if(SKATE_USE_CCACHE)

@@ -38,6 +38,9 @@ struct Stack {
     sensors.SizeFor(robot.model->num_joints());
     sensors.q = robot.model->NominalJointPositions();
     sensors.imu.a_IB_B = Eigen::Vector3d(0, 0, 9.81);
+    // The robot config declares wheel encoders: every leg's reading present (a wheel that does
+    // not turn, as the torso stands), so the EKF's encoder updates are in the tick.
+    sensors.wheel_encoders.present = (1u << robot.model->num_legs()) - 1u;
     loop->Activate();
     op.mode = SkateMode::kSkateForward;
     op.v_forward = 0.35;

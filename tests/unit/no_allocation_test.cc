@@ -96,6 +96,9 @@ class FeedbackRobotLink final : public runtime::RobotLink {
     sensors_.SizeFor(model.num_joints());
     sensors_.q = model.NominalJointPositions();
     sensors_.imu.a_IB_B = Eigen::Vector3d(0, 0, 9.81);
+    // Every leg's wheel encoder present (a wheel that does not turn): a robot config that
+    // declares them runs the EKF's encoder updates in the loop too.
+    sensors_.wheel_encoders.present = (1u << model.num_legs()) - 1u;
     command_.SizeFor(model.num_joints());
   }
   bool WaitForPeer(std::chrono::nanoseconds) override { return true; }
