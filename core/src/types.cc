@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
+#include <string>
 
 #include "skate/plugin/motion_controller.h"
 #include "skate/plugin/motion_planner.h"
@@ -94,6 +96,38 @@ double SkateGeometry::TotalMass() const {
   double m = 0.0;
   for (const SkatePrimitive& p : primitives) m += p.mass;
   return m;
+}
+
+int SkateGeometry::EncoderWheel(const Eigen::Vector3d& p_BF_B, const std::string& leg_name) const {
+  int wheels = 0, only = -1, marked = -1, num_marked = 0;
+  bool any_mark = false;
+  for (size_t i = 0; i < primitives.size(); ++i) {
+    const SkatePrimitive& p = primitives[i];
+    if (p.kind != SkatePrimitive::Kind::kWheel) continue;
+    any_mark = any_mark || p.encoder != SkatePrimitive::Encoder::kNone;
+    if (!p.CarriedBy(p_BF_B.x())) continue;
+    ++wheels;
+    only = static_cast<int>(i);
+    if (p.CarriesEncoderOf(p_BF_B.y())) {
+      marked = static_cast<int>(i);
+      ++num_marked;
+    }
+  }
+  const std::string where = "skate model " + model_name + ": leg " + leg_name + " carries " +
+                            std::to_string(wheels) + " wheels and ";
+  // No marks anywhere: a single wheel carries the encoder.
+  if (!any_mark && wheels > 1) {
+    throw std::invalid_argument(where +
+                                "none is marked as carrying its wheel encoder "
+                                "(SkatePrimitive::encoder): mark one for each side's legs, or "
+                                "take <wheel_encoders> out of the robot config");
+  }
+  if (!any_mark) return only;
+  if (num_marked > 1) {
+    throw std::invalid_argument(where + std::to_string(num_marked) +
+                                " of them are marked as carrying its wheel encoder: mark one");
+  }
+  return marked;  // the marks say which; none for this leg: it has no encoder
 }
 
 // Out-of-line destructors anchor each interface's vtable and type info in skate::core.

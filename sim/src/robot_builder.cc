@@ -294,14 +294,30 @@ BuiltRobot BuildRobot(const RobotModel& model, const SimRobotDescription& robot,
     out.colliders.push_back(std::move(collider));
     out.shapes.push_back(std::move(compounds[k]));
   }
-  // Each leg's nominal foot x in B (primitives on one end only: SkatePrimitive::CarriedBy).
+  // Each leg's nominal foot x in B (primitives on one end only: SkatePrimitive::CarriedBy), and
+  // the wheel carrying its encoder.
   std::vector<double> foot_x(static_cast<size_t>(model.num_legs()), 0.0);
+  out.encoder_wheel_of_leg.assign(static_cast<size_t>(model.num_legs()), -1);
   {
     RobotData data = model.MakeData();
     model.UpdateKinematics(Eigen::Isometry3d::Identity(), model.NominalJointPositions(), &data);
     for (int l = 0; l < model.num_legs(); ++l) {
-      foot_x[static_cast<size_t>(l)] =
-          model.FramePose(data, model.legs()[l].foot_frame).translation().x();
+      const Eigen::Vector3d p_BF_B =
+          model.FramePose(data, model.legs()[l].foot_frame).translation();
+      foot_x[static_cast<size_t>(l)] = p_BF_B.x();
+      if (!options.sensors.wheel_encoders.present) continue;
+      int primitive = -1;
+      try {
+        primitive = robot.skate.EncoderWheel(p_BF_B, model.legs()[l].name);
+      } catch (const std::invalid_argument& e) {
+        throw ConfigError(robot.config_file.empty() ? robot.urdf_file : robot.config_file,
+                          robot.skate_line, "<skate>", e.what());
+      }
+      for (int s : out.wheels_of_leg[static_cast<size_t>(l)]) {
+        if (out.skate_links[static_cast<size_t>(s)].primitive == primitive) {
+          out.encoder_wheel_of_leg[static_cast<size_t>(l)] = s;
+        }
+      }
     }
   }
   for (size_t s = 0; s < out.skate_links.size(); ++s) {

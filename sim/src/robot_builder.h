@@ -44,9 +44,11 @@ struct BuiltRobot {
   // The friction frame of each skate collider (its user pointer; contact_friction.h).
   std::vector<std::unique_ptr<ColliderFriction>> friction;
   std::vector<LinkCollider> link_colliders;  // the URDF link colliders (not the skates')
-  // Every wheel of each leg (indices into skate_links), in the geometry's order; the last one
-  // carries the leg's encoder.
+  // Every wheel of each leg (indices into skate_links), in the geometry's order.
   std::vector<std::vector<int>> wheels_of_leg;
+  // The wheel carrying each leg's encoder (index into skate_links; SkateGeometry::EncoderWheel),
+  // -1 when the leg has none or the robot declares no wheel encoders.
+  std::vector<int> encoder_wheel_of_leg;
   double total_mass{0.0};
 };
 

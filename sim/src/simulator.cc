@@ -22,7 +22,8 @@ namespace skate::sim {
 
 SimRobotDescription SimRobotDescription::FromConfig(const RobotConfig& config,
                                                     const SkateGeometry& skate) {
-  return SimRobotDescription{config.urdf_file, config.legs, skate};
+  return SimRobotDescription{config.urdf_file, config.legs, skate, config.file,
+                             config.skate.params.line()};
 }
 
 namespace {
@@ -347,7 +348,7 @@ void Simulator::SetInitialState(const InitialState& state) {
   // The sensors start with this state (the same seed gives the same per-run draws).
   std::uint32_t wheel_legs = 0;
   for (int l = 0; l < model_->num_legs(); ++l) {
-    if (!m.robot.wheels_of_leg[l].empty()) wheel_legs |= 1u << l;
+    if (m.robot.encoder_wheel_of_leg[l] >= 0) wheel_legs |= 1u << l;
   }
   sensors_ = std::make_unique<SensorModel>(options_.sensors, n, model_->num_legs(), wheel_legs, dt_,
                                            options_.seed);
@@ -559,15 +560,15 @@ void Simulator::UpdateGroundTruth() {
   }
   for (int l = 0; l < model_->num_legs(); ++l) {
     const std::vector<int>& wheels = m.robot.wheels_of_leg[l];
-    const int w = wheels.empty() ? -1 : wheels.back();  // the encoder's
+    const int w = m.robot.encoder_wheel_of_leg[l];  // the encoder's
     gt.wheel_q[l] = w < 0 ? 0.0 : mb.getJointPos(m.robot.skate_links[w].link);
     // The loaded wheel: of several, the one with the largest normal force (ties, all in the
-    // air: the encoder's).
-    int loaded = w;
+    // air: the encoder's, else the first).
+    int loaded = w >= 0 ? w : wheels.empty() ? -1 : wheels.front();
     for (int s : wheels) {
       if (m.skate_normal_force[s] > m.skate_normal_force[loaded]) loaded = s;
     }
-    gt.wheel_qd[l] = w < 0 ? 0.0 : mb.getJointVel(m.robot.skate_links[loaded].link);
+    gt.wheel_qd[l] = loaded < 0 ? 0.0 : mb.getJointVel(m.robot.skate_links[loaded].link);
   }
   Eigen::Vector3d mp = Eigen::Vector3d::Zero();
   Eigen::Vector3d L = Eigen::Vector3d::Zero();

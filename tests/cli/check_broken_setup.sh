@@ -51,6 +51,18 @@ sed 's|foot_frame="RH_FOOT"|foot_frame="RH_FOT"|' "$good" >"$dir/foot_name.xml"
 expect_failure "foot frame named wrong" "leg 'RH': foot frame 'RH_FOT' is not a link of the URDF" \
   "$bin/skate" check "$dir/foot_name.xml"
 
+# A skate of two wheels per leg that does not say which carries the robot's wheel encoder.
+sed 's|<param name="track" value="0.05"/>|<param name="track" value="0.05"/><param name="encoder" value="unmarked"/>|' \
+  "$source_dir/tests/test_plugins/configs/anymal_b_side_by_side.xml" |
+  sed "s|\.\./\.\./\.\./configs/robots/|$(realpath "$source_dir")/configs/robots/|" >"$dir/unmarked.xml"
+export SKATE_PLUGIN_PATH=$bin/../test_plugins
+expect_failure "which wheel carries the encoder" \
+  "unmarked.xml:[0-9]+: .*skate model test::SideBySideSkate: leg LF carries 2 wheels and none is marked" \
+  "$bin/skate" check "$dir/unmarked.xml"
+expect_failure "skate-sim refuses it too" "unmarked.xml:[0-9]+: <skate>: .*leg LF carries 2 wheels and none is marked" \
+  "$bin/skate-sim" "$dir/unmarked.xml" --duration 1 --domain "$domain" --quiet
+unset SKATE_PLUGIN_PATH
+
 # A scenario with a misspelled criterion: file:line, through the scenario's own checks.
 scenario=$source_dir/configs/scenarios/wheels_straight.xml
 line=$(grep -n 'name="max_lateral_drift"' "$scenario" | cut -d: -f1)

@@ -40,6 +40,7 @@ class SideBySideSkate final : public skate::SkateModel {
     const double track = p.GetDouble("track", 0.05, 0.005, 0.3, "m");
     const double mass = p.GetDouble("wheel_mass", 0.125, 0.001, 5.0, "kg");
     if (track < width + 0.002) fail("track must exceed the wheel width plus 2 mm");
+    const std::string encoder = p.GetChoice("encoder", "inner", {"inner", "unmarked"});
     geometry_.model_name = "test::SideBySideSkate";
     geometry_.primitives.clear();
     const char* names[2] = {"left_wheel", "right_wheel"};
@@ -56,6 +57,13 @@ class SideBySideSkate final : public skate::SkateModel {
       wheel.X_FP.translation() = p_FA_F_[k];
       wheel.friction = p.GetDouble("friction", 0.8, 0.0, 2.0);
       wheel.rolling_resistance = p.GetDouble("rolling_resistance", 0.015, 0.0, 0.5);
+      // The encoder on the inner wheel of each skate (mirrored left and right, as the claws are
+      // front and hind): the legs' abduction loads the inner wheel and lifts the outer one.
+      // "unmarked" leaves it ambiguous, for the tests of the refusal.
+      if (encoder == "inner") {
+        wheel.encoder =
+            k == 0 ? SkatePrimitive::Encoder::kRightLegs : SkatePrimitive::Encoder::kLeftLegs;
+      }
       geometry_.primitives.push_back(wheel);
     }
     claw_radius_ = 0.01;

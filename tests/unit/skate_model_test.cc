@@ -146,5 +146,59 @@ TEST_F(SkateModelTest, WheelMassAndPrimitives) {
   EXPECT_NEAR(g.TotalMass(), 0.82, 1e-12);
 }
 
+// Which wheel carries a leg's encoder, from the skate's declared geometry alone.
+TEST(SkateGeometryEncoderWheel, ASingleWheelNeedsNoMarkAndMarksDecideForSeveral) {
+  using Encoder = SkatePrimitive::Encoder;
+  auto wheel = [](double y, Encoder encoder) {
+    SkatePrimitive p;
+    p.kind = SkatePrimitive::Kind::kWheel;
+    p.X_FP.translation() = Eigen::Vector3d(0, y, 0);
+    p.encoder = encoder;
+    return p;
+  };
+  SkatePrimitive claw;
+  claw.kind = SkatePrimitive::Kind::kClaw;
+  const Eigen::Vector3d left_front(0.3, 0.2, -0.5), right_hind(-0.3, -0.2, -0.5);
+
+  SkateGeometry one{"one", {claw, wheel(0, Encoder::kNone)}};
+  EXPECT_EQ(one.EncoderWheel(left_front, "LF"), 1);
+  EXPECT_EQ(one.EncoderWheel(right_hind, "RH"), 1);
+  SkateGeometry none{"none", {claw}};
+  EXPECT_EQ(none.EncoderWheel(left_front, "LF"), -1);
+
+  // Two side by side, the inner one marked on each side.
+  SkateGeometry pair{"pair",
+                     {wheel(0.025, Encoder::kRightLegs), wheel(-0.025, Encoder::kLeftLegs)}};
+  EXPECT_EQ(pair.EncoderWheel(left_front, "LF"), 1);
+  EXPECT_EQ(pair.EncoderWheel(right_hind, "RH"), 0);
+  // Marks are authoritative: a side with none has no encoder.
+  SkateGeometry left_only{"left_only",
+                          {wheel(0.025, Encoder::kNone), wheel(-0.025, Encoder::kLeftLegs)}};
+  EXPECT_EQ(left_only.EncoderWheel(left_front, "LF"), 1);
+  EXPECT_EQ(left_only.EncoderWheel(right_hind, "RH"), -1);
+  // A wheel carried by the front legs only is not the hind legs' (SkatePrimitive::end).
+  SkatePrimitive front = wheel(0.0, Encoder::kNone);
+  front.end = +1;
+  SkateGeometry front_only{"front_only", {front}};
+  EXPECT_EQ(front_only.EncoderWheel(left_front, "LF"), 0);
+  EXPECT_EQ(front_only.EncoderWheel(right_hind, "RH"), -1);
+
+  // Several wheels and no mark, or two marks for one leg: refused, naming the skate and the leg.
+  SkateGeometry unmarked{"test::Unmarked",
+                         {wheel(0.025, Encoder::kNone), wheel(-0.025, Encoder::kNone)}};
+  try {
+    unmarked.EncoderWheel(right_hind, "RH");
+    ADD_FAILURE() << "two unmarked wheels were accepted";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_THAT(e.what(), testing::HasSubstr("test::Unmarked"));
+    EXPECT_THAT(e.what(), testing::HasSubstr("leg RH carries 2 wheels"));
+    EXPECT_THAT(e.what(), testing::HasSubstr("none is marked"));
+  }
+  SkateGeometry twice{"twice",
+                      {wheel(0.025, Encoder::kEveryLeg), wheel(-0.025, Encoder::kLeftLegs)}};
+  EXPECT_NO_THROW(twice.EncoderWheel(right_hind, "RH"));
+  EXPECT_THROW(twice.EncoderWheel(left_front, "LF"), std::invalid_argument);
+}
+
 }  // namespace
 }  // namespace skate

@@ -77,6 +77,9 @@ class InlineSkate final : public skate::SkateModel {
       wheel.X_FP.translation() = p_FA_F_[k];
       wheel.friction = friction;
       wheel.rolling_resistance = rolling_resistance;
+      // The robot's wheel encoder (when it declares one) on the rear axle: with two wheels per
+      // leg the skate must say which carries it; both roll on the ground, either would do.
+      if (k == 1) wheel.encoder = SkatePrimitive::Encoder::kEveryLeg;
       geometry_.primitives.push_back(wheel);
     }
 

@@ -2,8 +2,10 @@
 // kinematics, glide direction left free), contact state from thresholded estimated contact
 // force, terrain plane by least squares through recent contacts, control frame C from it.
 
+#include <algorithm>
 #include <array>
 #include <cmath>
+#include <stdexcept>
 
 #include <Eigen/Core>
 
@@ -68,16 +70,33 @@ class EkfEstimator final : public StateEstimator {
     initial_terrain_.offset = p.GetDouble("initial_terrain_height", 0.0, -100.0, 100.0, "m");
     // Passive-wheel encoders (when the robot has them, the frame says so): each rolling wheel's
     // speed is a measurement of the torso's velocity along the wheel's rolling direction. The
-    // skate model's wheel primitive gives the geometry; the rolling radius is its radius times
-    // wheel_radius_scale (a worn or deflected wheel rolls smaller than nominal).
-    for (const SkatePrimitive& prim : skate_->Geometry().primitives) {
-      if (prim.kind != SkatePrimitive::Kind::kWheel) continue;
-      have_wheel_ = true;
-      p_FC_F_ = prim.X_FP.translation();
-      a_F_ = prim.X_FP.linear().col(1);
-      wheel_radius_ = prim.radius;
+    // wheel carrying each leg's encoder (SkateGeometry::EncoderWheel) gives the geometry; the
+    // rolling radius is its radius times wheel_radius_scale (a worn or deflected wheel rolls
+    // smaller than nominal).
+    const double radius_scale = p.GetDouble("wheel_radius_scale", 1.0, 0.5, 1.5);
+    if (context.sensors == nullptr || context.sensors->wheel_encoders.present) {
+      RobotData nominal = model_->MakeData();
+      model_->UpdateKinematics(Eigen::Isometry3d::Identity(), model_->NominalJointPositions(),
+                               &nominal);
+      const SkateGeometry& geometry = skate_->Geometry();
+      for (int i = 0; i < model_->num_legs(); ++i) {
+        const RobotLeg& leg = model_->legs()[i];
+        int w = -1;
+        try {
+          w = geometry.EncoderWheel(model_->FramePose(nominal, leg.foot_frame).translation(),
+                                    leg.name);
+        } catch (const std::invalid_argument& e) {
+          throw ConfigError(p.file(), p.line(), p.owner(), e.what());
+        }
+        if (w < 0) continue;
+        const SkatePrimitive& prim = geometry.primitives[static_cast<size_t>(w)];
+        encoder_wheel_[i].present = have_wheel_ = true;
+        encoder_wheel_[i].p_FC_F = prim.X_FP.translation();
+        encoder_wheel_[i].a_F = prim.X_FP.linear().col(1);
+        encoder_wheel_[i].radius = prim.radius * radius_scale;
+        wheel_radius_ = std::max(wheel_radius_, encoder_wheel_[i].radius);
+      }
     }
-    wheel_radius_ *= p.GetDouble("wheel_radius_scale", 1.0, 0.5, 1.5);
     use_wheel_encoders_ = p.GetBool("use_wheel_encoders", true);
     // σ of one wheel-speed sample, m/s. Default: the declared encoder's noise differentiated over
     // a control period (√2 σ_θ / T), times the radius, plus what the foot's rate adds.
@@ -284,10 +303,11 @@ class EkfEstimator final : public StateEstimator {
     for (int i = 0; i < model.num_legs(); ++i) {
       const double omega_rel = (enc.angle[i] - previous_angles_[i]) / dt;
       // Only a wheel that carries load and glides (not a push's claw, not a swing).
-      if (!enc.Has(i) || !contact_now_[i] || glide_I_[i].isZero()) continue;
+      const EncoderWheel& wheel = encoder_wheel_[i];
+      if (!wheel.present || !enc.Has(i) || !contact_now_[i] || glide_I_[i].isZero()) continue;
       const RobotLeg& leg = model.legs()[i];
-      const Eigen::Vector3d a_I = X_IF_[i].linear() * a_F_;
-      const Eigen::Vector3d p_IC_I = X_IF_[i] * p_FC_F_;
+      const Eigen::Vector3d a_I = X_IF_[i].linear() * wheel.a_F;
+      const Eigen::Vector3d p_IC_I = X_IF_[i] * wheel.p_FC_F;
       Eigen::Vector3d t_I = a_I.cross(terrain_.n_I);
       if (t_I.norm() < 0.5) continue;  // axle far from the ground plane: not rolling on it
       t_I.normalize();
@@ -303,7 +323,7 @@ class EkfEstimator final : public StateEstimator {
         v_rel_I += J_.col(6 + j) * sensors.qd[j];
       }
       v_rel_I += w_I.cross(p_IC_I - ekf_.p_IB_I());
-      const double rolling = wheel_radius_ * (omega_rel + w_F_I.dot(a_I));
+      const double rolling = wheel.radius * (omega_rel + w_F_I.dot(a_I));
       const double z = rolling - t_I.dot(v_rel_I);
       // Gate: a wheel that slides or lifts does not measure the torso's velocity.
       const double predicted = t_I.dot(ekf_.v_IB_I());
@@ -386,7 +406,14 @@ class EkfEstimator final : public StateEstimator {
   Eigen::Isometry3d X_IF_[kMaxLegs];
   // Wheel encoders.
   bool have_wheel_{false}, use_wheel_encoders_{true}, have_angles_{false};
-  Eigen::Vector3d p_FC_F_{Eigen::Vector3d::Zero()}, a_F_{Eigen::Vector3d::UnitY()};
+  // Per leg, the wheel carrying its encoder: centre and axle in F, rolling radius (m).
+  struct EncoderWheel {
+    bool present{false};
+    Eigen::Vector3d p_FC_F{Eigen::Vector3d::Zero()};
+    Eigen::Vector3d a_F{Eigen::Vector3d::UnitY()};
+    double radius{0.0};
+  };
+  EncoderWheel encoder_wheel_[kMaxLegs];
   double wheel_radius_{0.0}, wheel_speed_noise_{0.03}, wheel_gate_{16.0};
   std::array<double, kMaxLegs> previous_angles_{};
   std::int64_t wheel_updates_{0}, wheel_rejections_{0};

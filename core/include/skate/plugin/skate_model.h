@@ -39,9 +39,21 @@ struct SkatePrimitive {
   // the hind legs. A claw at the toe of the hind skates and at the heel of the front ones is
   // the mirror image the two skating directions need.
   int end{0};
+  // A wheel whose axle carries the leg's wheel encoder (when the robot config declares
+  // <wheel_encoders>), on which legs: none, every leg, or only the left (nominal foot y > 0 in
+  // B) or the right ones — the inner wheel of a pair side by side is the left one on the right
+  // legs. A skate with no marks has its encoder on a leg's only wheel; once any wheel is marked,
+  // the marks say which legs have one, at most one wheel per leg (SkateGeometry::EncoderWheel).
+  enum class Encoder { kNone, kEveryLeg, kLeftLegs, kRightLegs };
+  Encoder encoder{Encoder::kNone};
 
   // Whether the leg whose nominal foot is at x = foot_x_B in B carries it (see `end`).
   bool CarriedBy(double foot_x_B) const { return end == 0 || end == (foot_x_B > 0.0 ? 1 : -1); }
+  // Whether it carries the encoder of the leg whose nominal foot is at y = foot_y_B in B.
+  bool CarriesEncoderOf(double foot_y_B) const {
+    return encoder == Encoder::kEveryLeg || (encoder == Encoder::kLeftLegs && foot_y_B > 0.0) ||
+           (encoder == Encoder::kRightLegs && foot_y_B <= 0.0);
+  }
 
   // The lowest z in I of the primitive's surface for the pose X_IP of P (a wheel or blade: its
   // circle about P's y axis; a claw or sphere: its sphere; a mount: its origin).
@@ -52,6 +64,12 @@ struct SkateGeometry {
   std::string model_name;
   std::vector<SkatePrimitive> primitives;
   double TotalMass() const;
+  // The index in `primitives` of the wheel carrying the encoder of the leg whose nominal foot is
+  // at p_BF_B (B: torso frame, m): the wheel marked for it, or with no marks on the skate its
+  // only wheel; -1 when it has none. Throws std::invalid_argument naming the leg `leg_name`
+  // when it carries several wheels and none is marked on the skate, or when two are marked for
+  // it (configure time).
+  int EncoderWheel(const Eigen::Vector3d& p_BF_B, const std::string& leg_name) const;
 };
 
 // The terrain-aligned frame T at a contact: x glide direction, y lateral, z terrain normal.
@@ -63,7 +81,8 @@ struct ContactFrame {
 class SKATE_API SkateModel : public Plugin {
  public:
   static constexpr const char* kInterfaceName = "skate::SkateModel";
-  static constexpr unsigned kInterfaceVersion = 1;
+  // 2: SkatePrimitive::encoder (a plugin built against 1 lays SkatePrimitive out differently).
+  static constexpr unsigned kInterfaceVersion = 2;
   ~SkateModel() override;
 
   // Bullet-free description for the simulator (configure-time; may allocate).

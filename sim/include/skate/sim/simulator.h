@@ -44,6 +44,9 @@ struct SimRobotDescription {
   std::string urdf_file;
   std::vector<LegConfig> legs;
   SkateGeometry skate;
+  // Where the skate is declared (the robot config's <skate>), for errors about it.
+  std::string config_file;
+  int skate_line{0};
   static SimRobotDescription FromConfig(const RobotConfig& config, const SkateGeometry& skate);
 };
 
@@ -131,8 +134,8 @@ struct GroundTruth {
   Eigen::VectorXd q, qd;                         // joints, model order
   Eigen::VectorXd tau_commanded;                 // what the drive loop asked for, N·m
   Eigen::VectorXd tau_applied;                   // after the drive's saturation, N·m
-  // Per leg, the angle of the wheel carrying its encoder (the leg's last wheel primitive in the
-  // skate geometry's order; 0 if none), rad.
+  // Per leg, the angle of the wheel carrying its encoder (SkateGeometry::EncoderWheel; 0 if
+  // none or the robot declares no wheel encoders), rad.
   Eigen::VectorXd wheel_q;
   // Per leg, the rate of the wheel carrying the most load this step (its only wheel on a
   // one-wheel skate; of several, the one on the ground: a lifted wheel spins freely and says
