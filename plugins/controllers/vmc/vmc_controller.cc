@@ -178,13 +178,10 @@ class VmcController final : public MotionController {
         continue;
       }
       Eigen::Vector3d lambda_C = distribution_.force(contact_of_leg_[i]);
-      // The contact's Jacobian at the same point and pose as in the loop above (kept there
-      // when the skate splits its force).
       if (!splits_glide_) {
         model.PointJacobian(data_, body, p_IWi_I_[i], J_);
         StoreLegJacobian(i);
-      }
-      if (splits_glide_) {
+      } else {  // the glide split of eq. (3); the loop above kept the contact's Jacobian
         const Eigen::Vector3d s_C = R_CT_[i].col(0);
         const double lambda_m = lambda_m_[i];
         const Eigen::Vector3d lambda_f_C = lambda_C - s_C.dot(lambda_C) * s_C;

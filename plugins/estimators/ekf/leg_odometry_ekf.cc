@@ -13,8 +13,8 @@ constexpr int kP = 0, kV = 3, kTheta = 6, kBa = 9, kBg = 12;
 
 // P ← P − K Lᵀ for n×m K and L (the covariance update K H P with H P = Lᵀ), a column at a
 // time: each column of P less a combination of K's m columns, one vectorised pass (Eigen's
-// general products of these dynamic-size blocks cost more to set up than they compute). K Lᵀ =
-// L S⁻¹ Lᵀ is symmetric, so only the lower triangle is computed and mirrored: half the work.
+// general products of these dynamic-size blocks cost more to set up than they compute). The
+// whole matrix, though K Lᵀ is symmetric: updating half and mirroring measured no faster at -O3.
 template <int M>
 void SubtractOuter(const Eigen::Matrix<double, Eigen::Dynamic, M, 0, kMaxState, M>& K,
                    const Eigen::Matrix<double, Eigen::Dynamic, M, 0, kMaxState, M>& L,
