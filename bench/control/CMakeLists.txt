@@ -1,7 +1,7 @@
 find_package(benchmark REQUIRED)
 # ALGLIB (GPL) is linked by this benchmark only, as the reference QP solver.
 add_executable(skate-bench-control control_tick_bench.cc)
-target_link_libraries(skate-bench-control PRIVATE skate::runtime benchmark::benchmark alglib)
+target_link_libraries(skate-bench-control PRIVATE skate::runtime_sim benchmark::benchmark alglib)
 target_include_directories(skate-bench-control SYSTEM PRIVATE /usr/include/libalglib)
 target_compile_definitions(skate-bench-control PRIVATE
   SKATE_SOURCE_DIR="${PROJECT_SOURCE_DIR}" SKATE_PLUGIN_BUILD_DIR="${SKATE_PLUGIN_OUTPUT_DIR}")

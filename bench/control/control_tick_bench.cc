@@ -1,13 +1,21 @@
 // One control tick of the skating stack (EKF + skating planner + VMC with the contact-force
-// QP, 4 contacts), and the QP alone against ALGLIB (GPL, benchmark-only) on the same problems.
-// Prints p50 / p99 of per-tick times beside Google Benchmark's means; the budget is ANYmal's
-// 2.5 ms loop, the target well under 20 µs.
+// QP), replaying a whole scenario's sensors (stand, push, swing, glide), and the QP alone against
+// ALGLIB (GPL, benchmark-only) on the same problems. Prints p50 / p99 of per-tick times beside
+// Google Benchmark's means, for the whole run and per kind of tick; the budget is ANYmal's
+// 2.5 ms loop, the target 10 µs p50.
+//
+// The replay: the scenario is first run closed loop in this process (the simulator's physics
+// through the runtime's in-process link, as `skate run --inprocess`), every tick's sensor frame
+// and operator command kept; the timed ticks feed those frames to a fresh control loop. The
+// plugins are deterministic, so a replay gives back the run's joint commands exactly: checked,
+// the bench fails when it does not (then it would time some other run).
 
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
+#include <cstdlib>
 #include <memory>
 #include <random>
 #include <vector>
@@ -18,55 +26,128 @@
 #include "skate/qp/dense_qp.h"
 #include "skate/robot_setup.h"
 #include "skate/runtime/control_loop.h"
+#include "skate/runtime/in_process_link.h"
+#include "skate/runtime/simulated_robot.h"
 
 namespace {
 
 using namespace skate;
 
-// The runtime's control tick (skate::runtime::ControlLoop, as skate-host runs it).
-struct Stack {
-  ConfiguredRobot robot;
-  std::unique_ptr<runtime::ControlLoop> loop;
-  SensorFrame sensors;
-  OperatorCommand op;
-  std::int64_t k{0};
-  const JointCommand* command{nullptr};
-  explicit Stack(const std::string& config_file) {
-    PluginLoader loader({SKATE_PLUGIN_BUILD_DIR});
-    robot = ConfigureRobot(LoadRobotConfig(config_file), loader, RobotParts::kAll);
-    loop = std::make_unique<runtime::ControlLoop>(&robot, 2.0);
-    sensors.SizeFor(robot.model->num_joints());
-    sensors.q = robot.model->NominalJointPositions();
-    sensors.imu.a_IB_B = Eigen::Vector3d(0, 0, 9.81);
-    // The robot config declares wheel encoders: every leg's reading present (a wheel that does
-    // not turn, as the torso stands), so the EKF's encoder updates are in the tick.
-    sensors.wheel_encoders.present = (1u << robot.model->num_legs()) - 1u;
-    loop->Activate();
-    op.mode = SkateMode::kSkateForward;
-    op.v_forward = 0.35;
-  }
-  void Tick() {
-    sensors.step = k;
-    sensors.time = static_cast<double>(k) / 400.0;
-    command = &loop->Tick(sensors, op);
-    sensors.tau = command->tau_ff;  // loaded contacts for the estimator
-    ++k;
-  }
+constexpr double kDamping = 2.0;  // N·m·s/rad, the loop's safe state (as skate-host)
+
+// What a tick was doing, for the per-kind figures.
+enum class TickKind { kStand = 0, kGlide, kPush, kSwing, kCount };
+constexpr const char* kKindNames[] = {"stand (mode stand)", "glide (every leg on its skate)",
+                                      "push (a claw down)", "swing (a leg in the air)"};
+
+// A scenario run closed loop in process: each tick's input and output.
+struct Recording {
+  std::string scenario;
+  std::vector<SensorFrame> sensors;
+  std::vector<OperatorCommand> ops;
+  std::vector<Eigen::VectorXd> tau_ff;  // the run's joint torques, for the replay check
+  std::vector<TickKind> kind;
+  RobotConfig config;
 };
 
-const std::string kConfig = std::string(SKATE_SOURCE_DIR) + "/configs/robots/anymal_b_wheels.xml";
+TickKind KindOf(const OperatorCommand& op, const MotionPlan& plan) {
+  if (op.mode == SkateMode::kStand) return TickKind::kStand;
+  bool push = false, swing = false;
+  for (const LegReference& leg : plan.legs) {
+    push = push || leg.phase == LegPhase::kPush;
+    swing = swing || leg.phase == LegPhase::kSwing;
+  }
+  return swing ? TickKind::kSwing : push ? TickKind::kPush : TickKind::kGlide;
+}
+
+Recording Record(const std::string& scenario) {
+  Recording r;
+  r.scenario = scenario;
+  runtime::SimulationRequest request;
+  request.scenario = scenario;
+  const auto simulation = runtime::LoadSimulation(request);
+  r.config = simulation->config;
+  PluginLoader loader({SKATE_PLUGIN_BUILD_DIR});
+  ConfiguredRobot robot = ConfigureRobot(simulation->config, loader, RobotParts::kAll);
+  runtime::SimulatedRobotNode node(simulation.get(), nullptr, nullptr, {});
+  runtime::InProcessRobotLink link(&node, simulation->steps);
+  runtime::ControlLoop loop(&robot, kDamping);
+  loop.Activate();
+  link.WaitForPeer({});
+  SensorFrame sensors;
+  for (std::int64_t k = 0; k < simulation->steps; ++k) {
+    if (link.Receive(k, &sensors, {}) != runtime::LinkStatus::kOk) break;
+    const OperatorCommand op = simulation->scenario->CommandAt(k, simulation->config.control_hz);
+    const JointCommand& command = loop.Tick(sensors, op);
+    if (loop.faulted()) {
+      std::fprintf(stderr, "skate-bench-control: the recorded run faulted at step %lld: %s\n",
+                   static_cast<long long>(k), loop.fault_reason());
+      std::exit(1);
+    }
+    r.sensors.push_back(sensors);
+    r.ops.push_back(op);
+    r.tau_ff.push_back(command.tau_ff);
+    r.kind.push_back(KindOf(op, loop.plan()));
+    link.Send(command);
+  }
+  return r;
+}
+
+const Recording& TheRecording() {
+  static const Recording r =
+      Record(std::string(SKATE_SOURCE_DIR) + "/configs/scenarios/wheels_straight.xml");
+  return r;
+}
+
+// The runtime's control tick (skate::runtime::ControlLoop, as skate-host runs it) over the
+// recording, from its first frame again after its last (with a fresh loop: not timed).
+struct Stack {
+  const Recording& rec;
+  PluginLoader loader{{SKATE_PLUGIN_BUILD_DIR}};
+  ConfiguredRobot robot;
+  std::unique_ptr<runtime::ControlLoop> loop;
+  size_t k{0};
+  const JointCommand* command{nullptr};
+  explicit Stack(const Recording& recording) : rec(recording) {
+    robot = ConfigureRobot(rec.config, loader, RobotParts::kAll);
+    Restart();
+  }
+  void Restart() {
+    loop.reset();
+    loop = std::make_unique<runtime::ControlLoop>(&robot, kDamping);
+    loop->Activate();
+    k = 0;
+  }
+  // The next frame's tick; false when the recording ran out (call Restart).
+  bool Tick() {
+    if (k == rec.sensors.size()) return false;
+    command = &loop->Tick(rec.sensors[k], rec.ops[k]);
+    ++k;
+    return true;
+  }
+  // After a Tick: did it give the recorded run's joint torques?
+  bool Reproduced() const { return command->tau_ff == rec.tau_ff[k - 1]; }
+};
 
 void PrintQuantiles(const char* what, std::vector<double>& us) {
+  if (us.empty()) {
+    std::printf("%-34s no samples\n", what);
+    return;
+  }
   std::sort(us.begin(), us.end());
   std::printf("%-34s p50 %7.2f us   p99 %7.2f us   max %8.2f us   (%zu samples)\n", what,
               us[us.size() / 2], us[us.size() * 99 / 100], us.back(), us.size());
 }
 
 void BM_ControlTick(benchmark::State& st) {
-  Stack stack(kConfig);
-  for (int i = 0; i < 400; ++i) stack.Tick();  // past the start-up into the gait
+  Stack stack(TheRecording());
   for (auto _ : st) {
-    stack.Tick();
+    if (!stack.Tick()) {
+      st.PauseTiming();
+      stack.Restart();
+      st.ResumeTiming();
+      stack.Tick();
+    }
     benchmark::DoNotOptimize(stack.command->tau_ff.data());
   }
 }
@@ -141,39 +222,99 @@ void BM_AlglibQp(benchmark::State& st) {
 }
 BENCHMARK(BM_AlglibQp);
 
+// A fixed amount of arithmetic (a dependent chain: no memory, no branches that vary), `n` long.
+// Each step goes through an empty asm that touches memory, so the compiler can neither shorten
+// the chain nor move it across the clock reads.
+double FixedWork(int n) {
+  double x = 1.0;
+  for (int i = 0; i < n; ++i) {
+    x = x * 0.999999 + 1e-6;
+    asm volatile("" : "+x"(x) : : "memory");
+  }
+  return x;
+}
+
+// The machine's own tail: the same number of samples of FixedWork sized to `p50_us`. What this
+// shows at p99 the machine adds to any computation of that length (interrupts, the hypervisor),
+// whatever the code.
+void MachineFloor(double p50_us, size_t samples) {
+  using Clock = std::chrono::steady_clock;
+  int n = 1000;
+  for (int it = 0; it < 20; ++it) {  // scale n until its median is the tick's
+    std::vector<double> t;
+    for (int k = 0; k < 200; ++k) {
+      const auto t0 = Clock::now();
+      benchmark::DoNotOptimize(FixedWork(n));
+      t.push_back(std::chrono::duration<double, std::micro>(Clock::now() - t0).count());
+    }
+    std::nth_element(t.begin(), t.begin() + 100, t.end());
+    n = std::max(1, static_cast<int>(n * p50_us / std::max(t[100], 1e-3)));
+  }
+  std::vector<double> us;
+  for (size_t k = 0; k < samples; ++k) {
+    const auto t0 = Clock::now();
+    benchmark::DoNotOptimize(FixedWork(n));
+    us.push_back(std::chrono::duration<double, std::micro>(Clock::now() - t0).count());
+  }
+  PrintQuantiles("machine floor (fixed arithmetic)", us);
+}
+
 // Per-call distributions and the ratio, measured in the same run.
 void Distributions() {
   using Clock = std::chrono::steady_clock;
-  Stack stack(kConfig);
-  for (int i = 0; i < 400; ++i) stack.Tick();
-  std::vector<double> tick;
-  for (int i = 0; i < 20000; ++i) {
-    const auto t0 = Clock::now();
-    stack.Tick();
-    tick.push_back(std::chrono::duration<double, std::micro>(Clock::now() - t0).count());
+  const Recording& rec = TheRecording();
+  int kinds[static_cast<int>(TickKind::kCount)] = {};
+  for (TickKind k : rec.kind) ++kinds[static_cast<int>(k)];
+  std::printf("replaying %s: %zu ticks (stand %d, glide %d, push %d, swing %d), 3 passes\n",
+              rec.scenario.c_str(), rec.sensors.size(), kinds[0], kinds[1], kinds[2], kinds[3]);
+  Stack stack(rec);
+  std::vector<double> tick, by_kind[static_cast<int>(TickKind::kCount)];
+  std::int64_t differing = 0;
+  for (int pass = 0; pass < 3; ++pass) {
+    stack.Restart();
+    for (size_t i = 0; i < rec.sensors.size(); ++i) {
+      const auto t0 = Clock::now();
+      stack.Tick();
+      const double us = std::chrono::duration<double, std::micro>(Clock::now() - t0).count();
+      tick.push_back(us);
+      by_kind[static_cast<int>(rec.kind[i])].push_back(us);
+      if (!stack.Reproduced()) ++differing;
+    }
   }
+  if (differing != 0) {
+    std::fprintf(stderr,
+                 "skate-bench-control: %lld replayed ticks gave other joint torques than the "
+                 "recorded run: the plugins are not deterministic, or the replay is not the run\n",
+                 static_cast<long long>(differing));
+    std::exit(1);
+  }
+  std::printf("replay reproduces the run's joint torques at every tick\n");
   PrintQuantiles("control tick (EKF+planner+VMC+QP)", tick);
-  // Each plugin's share, calling the same plugins one by one on copies of the loop's buffers.
+  MachineFloor(tick[tick.size() / 2], tick.size());
+  for (int k = 0; k < static_cast<int>(TickKind::kCount); ++k) {
+    std::printf("  ");
+    PrintQuantiles(kKindNames[k], by_kind[k]);
+  }
+  // Each plugin's share, calling the same plugins one by one, as the loop does.
   std::vector<double> est, pla, con;
-  RobotState state = stack.loop->state();
-  MotionPlan plan = stack.loop->plan();
-  JointCommand command = *stack.command;
-  for (int i = 0; i < 20000; ++i) {
-    Stack& t = stack;
-    t.sensors.step = t.k;
-    t.sensors.time = static_cast<double>(t.k) / 400.0;
-    auto t0 = Clock::now();
-    t.robot.estimator->Update(t.sensors, plan, &state);
-    auto t1 = Clock::now();
-    t.robot.planner->Update(state, t.op, &plan);
-    auto t2 = Clock::now();
-    t.robot.controller->Update(state, plan, &command);
-    auto t3 = Clock::now();
-    t.sensors.tau = command.tau_ff;
-    ++t.k;
-    est.push_back(std::chrono::duration<double, std::micro>(t1 - t0).count());
-    pla.push_back(std::chrono::duration<double, std::micro>(t2 - t1).count());
-    con.push_back(std::chrono::duration<double, std::micro>(t3 - t2).count());
+  for (int pass = 0; pass < 3; ++pass) {
+    stack.Restart();
+    RobotState state = stack.loop->state();
+    MotionPlan plan = stack.loop->plan();
+    JointCommand command = stack.loop->command();
+    ConfiguredRobot& robot = stack.robot;
+    for (size_t i = 0; i < rec.sensors.size(); ++i) {
+      auto t0 = Clock::now();
+      robot.estimator->Update(rec.sensors[i], plan, &state);
+      auto t1 = Clock::now();
+      robot.planner->Update(state, rec.ops[i], &plan);
+      auto t2 = Clock::now();
+      robot.controller->Update(state, plan, &command);
+      auto t3 = Clock::now();
+      est.push_back(std::chrono::duration<double, std::micro>(t1 - t0).count());
+      pla.push_back(std::chrono::duration<double, std::micro>(t2 - t1).count());
+      con.push_back(std::chrono::duration<double, std::micro>(t3 - t2).count());
+    }
   }
   PrintQuantiles("  estimator (EKF)", est);
   PrintQuantiles("  planner", pla);
