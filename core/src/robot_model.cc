@@ -453,6 +453,17 @@ void RobotModel::PointJacobian(const RobotData& d, int body, const Eigen::Vector
   }
 }
 
+void RobotModel::LegJacobian(
+    const RobotData& d, int leg, const Eigen::Vector3d& p_IP_I,
+    Eigen::Matrix<double, 3, Eigen::Dynamic, 0, 3, kMaxLegJoints>* J_leg_I) const {
+  const std::vector<int>& joints = legs_[leg].joints;
+  J_leg_I->resize(3, static_cast<Eigen::Index>(joints.size()));
+  for (size_t k = 0; k < joints.size(); ++k) {
+    const int j = joints[k];
+    J_leg_I->col(static_cast<Eigen::Index>(k)) = d.axis_I[j].cross(p_IP_I - d.p_IJ_I[j]);
+  }
+}
+
 void RobotModel::GravityGeneralizedForce(const RobotData& d, const Eigen::Vector3d& g_I,
                                          Eigen::Ref<Eigen::VectorXd> out) const {
   out.setZero();

@@ -105,6 +105,22 @@ TEST(So3, BoxMinusKnownValuesAndDoubleCover) {
   EXPECT_NEAR(BoxMinus(tiny, Eigen::Quaterniond::Identity()).x(), 1e-9, 1e-20);
 }
 
+TEST(So3, RotationExpIsTheAngleAxisRotationAtEveryScale) {
+  // Angles across the series' threshold (1e-3 rad) and far from it, each axis random: the
+  // matrix must be the axis-angle rotation to round-off, and orthonormal.
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  for (double angle : {0.0, 1e-12, 1e-7, 3e-4, 9.99e-4, 1.001e-3, 2e-3, 0.1, 1.0, 3.0}) {
+    for (int i = 0; i < 20; ++i) {
+      const Eigen::Vector3d axis = Eigen::Vector3d(u(rng), u(rng), u(rng)).normalized();
+      const Eigen::Matrix3d R = RotationExp(angle * axis);
+      const Eigen::Matrix3d expected = Eigen::AngleAxisd(angle, axis).toRotationMatrix();
+      EXPECT_LT((R - expected).cwiseAbs().maxCoeff(), 1e-15) << "angle " << angle;
+      EXPECT_LT((R.transpose() * R - Eigen::Matrix3d::Identity()).cwiseAbs().maxCoeff(), 2e-15);
+    }
+  }
+}
+
 TEST(So3, SkewIsTheCrossProduct) {
   const Eigen::Vector3d a(1, -2, 3), b(0.5, 4, -1);
   EXPECT_TRUE((Skew(a) * b).isApprox(a.cross(b)));

@@ -38,7 +38,10 @@ QpStatus ContactForceDistribution::Solve(const Eigen::Vector3d& f_d_C,
   b << f_d_C, t_d_C;
   const auto A = A_.leftCols(n);
   // (Aλ - b)ᵀS(Aλ - b) + λᵀWλ = ½ λᵀ [2(AᵀSA + W)] λ - 2 (AᵀSb)ᵀ λ + const.
-  problem_.G.noalias() = 2.0 * A.transpose() * wrench_weights_.asDiagonal() * A;
+  // Coefficient by coefficient (each a sum of 6): Eigen's general product of these small
+  // dynamic-size blocks costs more to set up than it computes.
+  WA_.leftCols(n) = (2.0 * wrench_weights_).asDiagonal() * A;
+  problem_.G.noalias() = A.transpose().lazyProduct(WA_.leftCols(n));
   problem_.G.diagonal().array() += 2.0 * force_weight_;
   problem_.g.noalias() = -2.0 * A.transpose() * wrench_weights_.asDiagonal() * b;
   int e = 0, k = 0;

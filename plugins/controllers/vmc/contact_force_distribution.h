@@ -35,6 +35,7 @@ class ContactForceDistribution {
   Eigen::Vector3d p_BWi_C_[kMaxContacts];
   ContactConstraintRows rows_[kMaxContacts];
   Eigen::Matrix<double, 6, kQpMaxVariables> A_;
+  Eigen::Matrix<double, 6, kQpMaxVariables> WA_;  // 2 S A, the weighted wrench map
   QpProblem problem_;
   QpSolution solution_;
   DenseQpSolver solver_;

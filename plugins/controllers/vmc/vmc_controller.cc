@@ -90,7 +90,6 @@ class VmcController final : public MotionController {
     kp_swing_ = p.GetDouble("kp_swing", 150.0, 0.0, 1e4, "N·m/rad");
     kd_swing_ = p.GetDouble("kd_swing", 4.0, 0.0, 1e3, "N·m·s/rad");
     gravity_I_ = Eigen::Vector3d(0.0, 0.0, -p.GetDouble("gravity", 9.81, 0.0, 30.0, "m/s²"));
-    J_.setZero(3, model_->num_velocities());
     Q_gravity_.setZero(model_->num_velocities());
     tau_.setZero(model_->num_joints());
     // A skate splits each contact force: glide component from eq. (3), the rest from the QP.
@@ -147,8 +146,7 @@ class VmcController final : public MotionController {
       }
       contact_of_leg_[i] = num_contacts++;
       if (!splits_glide_) continue;
-      model.PointJacobian(data_, model.frames()[leg.foot_frame].body, p_IWi_I_[i], J_);
-      StoreLegJacobian(i);
+      model.LegJacobian(data_, i, p_IWi_I_[i], &J_leg_I_[i]);
       const Eigen::Vector3d s_C = R_CT_[i].col(0);
       Eigen::Vector3d v_BWi_I = state.w_IB_I.cross(p_IWi_I_[i] - state.p_IB_I);
       for (size_t k = 0; k < leg.joints.size(); ++k) {
@@ -171,7 +169,6 @@ class VmcController final : public MotionController {
     command->step = state.step;
     for (int i = 0; i < model.num_legs(); ++i) {
       const RobotLeg& leg = model.legs()[i];
-      const int body = model.frames()[leg.foot_frame].body;
       const LegReference& leg_ref = plan.legs[i];
       if (contact_of_leg_[i] < 0) {
         SwingLeg(i, state, X_IB, R_IC, leg_ref, command);
@@ -179,8 +176,7 @@ class VmcController final : public MotionController {
       }
       Eigen::Vector3d lambda_C = distribution_.force(contact_of_leg_[i]);
       if (!splits_glide_) {
-        model.PointJacobian(data_, body, p_IWi_I_[i], J_);
-        StoreLegJacobian(i);
+        model.LegJacobian(data_, i, p_IWi_I_[i], &J_leg_I_[i]);
       } else {  // the glide split of eq. (3); the loop above kept the contact's Jacobian
         const Eigen::Vector3d s_C = R_CT_[i].col(0);
         const double lambda_m = lambda_m_[i];
@@ -210,14 +206,6 @@ class VmcController final : public MotionController {
   }
 
  private:
-  // Keeps leg i's joint columns of J_ (the contact point's Jacobian, in I).
-  void StoreLegJacobian(int i) {
-    const RobotLeg& leg = model_->legs()[i];
-    for (size_t k = 0; k < leg.joints.size(); ++k) {
-      J_leg_I_[i].col(static_cast<Eigen::Index>(k)) = J_.col(6 + leg.joints[k]);
-    }
-  }
-
   // Joint position/velocity tracking of the swing reference through DLS IK, with the leg's
   // gravity torques as feed-forward.
   void SwingLeg(int i, const RobotState& state, const Eigen::Isometry3d& X_IB,
@@ -235,9 +223,9 @@ class VmcController final : public MotionController {
     for (int k = 0; k < n; ++k) q_leg_[k] = state.q[leg.joints[k]];
     model.SolveLegIk(i, p_BF_B, q_leg_.head(n), 10);
     // qd_d = J⁺ v with the leg's Jacobian in B (damped least squares).
-    model.PointJacobian(data_, model.frames()[leg.foot_frame].body, X_IF.translation(), J_);
-    Eigen::Matrix<double, 3, Eigen::Dynamic, 0, 3, kMaxLegJoints> J_leg(3, n);
-    for (int k = 0; k < n; ++k) J_leg.col(k) = R_BI * J_.col(6 + leg.joints[k]);
+    Eigen::Matrix<double, 3, Eigen::Dynamic, 0, 3, kMaxLegJoints> J_leg;
+    model.LegJacobian(data_, i, X_IF.translation(), &J_leg);
+    J_leg = R_BI * J_leg;
     const Eigen::Vector3d v_B = R_BI * R_IC * ref.v_BWi_C;
     const Eigen::Matrix3d JJt = J_leg * J_leg.transpose() + 1e-4 * Eigen::Matrix3d::Identity();
     const Eigen::Matrix<double, Eigen::Dynamic, 1, 0, kMaxLegJoints, 1> qd =
@@ -260,12 +248,12 @@ class VmcController final : public MotionController {
   RobotData data_;
   VirtualModel virtual_model_;
   ContactForceDistribution distribution_;
-  Eigen::MatrixXd J_;
   Eigen::VectorXd Q_gravity_;
   Eigen::VectorXd tau_;
   Eigen::Vector3d gravity_I_{0.0, 0.0, -9.81};
   Eigen::Vector3d p_IWi_I_[kMaxLegs];
-  Eigen::Matrix<double, 3, kMaxLegJoints> J_leg_I_[kMaxLegs];  // contact Jacobians, leg columns
+  Eigen::Matrix<double, 3, Eigen::Dynamic, 0, 3, kMaxLegJoints>
+      J_leg_I_[kMaxLegs];  // contact Jacobians, leg columns
   Eigen::Matrix3d R_CT_[kMaxLegs];
   ContactConstraintRows rows_[kMaxLegs];
   int contact_of_leg_[kMaxLegs] = {};

@@ -114,7 +114,6 @@ class EkfEstimator final : public StateEstimator {
     dt_default_ = context.control_period;
     on_skates_ = skate_->GlidesIn(LegPhase::kStance);
     data_ = model_->MakeData();
-    J_.setZero(3, model_->num_velocities());
     Q_.setZero(model_->num_velocities());
     history_.setZero(3, kHistory);
   }
@@ -168,14 +167,11 @@ class EkfEstimator final : public StateEstimator {
       }
       p_BWi_B_[i] = X_IB.linear().transpose() * (cf.p_IWi_I - X_IB.translation());
       // Static contact force from the measured torques: τ = -J_jᵀ λ - Q_j(g).
-      model.PointJacobian(data_, model.frames()[leg.foot_frame].body, cf.p_IWi_I, J_);
       const int n = static_cast<int>(leg.joints.size());
-      Eigen::Matrix<double, 3, Eigen::Dynamic, 0, 3, kMaxLegJoints> Jl(3, n);
+      Eigen::Matrix<double, 3, Eigen::Dynamic, 0, 3, kMaxLegJoints> Jl;
+      model.LegJacobian(data_, i, cf.p_IWi_I, &Jl);
       Eigen::Matrix<double, Eigen::Dynamic, 1, 0, kMaxLegJoints, 1> rhs(n);
-      for (int k = 0; k < n; ++k) {
-        Jl.col(k) = J_.col(6 + leg.joints[k]);
-        rhs[k] = -(sensors.tau[leg.joints[k]] + Q_[6 + leg.joints[k]]);
-      }
+      for (int k = 0; k < n; ++k) rhs[k] = -(sensors.tau[leg.joints[k]] + Q_[6 + leg.joints[k]]);
       // λ = (J Jᵀ + εI)⁻¹ J rhs, the least-squares solution of Jᵀ λ = rhs.
       const Eigen::Matrix3d JJt = Jl * Jl.transpose() + 1e-6 * Eigen::Matrix3d::Identity();
       force_I_[i] = JJt.ldlt().solve(Jl * rhs);
@@ -313,14 +309,12 @@ class EkfEstimator final : public StateEstimator {
       t_I.normalize();
       // The foot's angular velocity: the torso's plus the leg joints'.
       Eigen::Vector3d w_F_I = w_I;
-      model.PointJacobian(data_, model.frames()[leg.foot_frame].body, p_IC_I, J_);
+      model.LegJacobian(data_, i, p_IC_I, &J_leg_I_);
       Eigen::Vector3d v_rel_I = Eigen::Vector3d::Zero();
-      for (int j : leg.joints) {
-        const RobotJoint& joint = model.joints()[j];
-        const Eigen::Vector3d axis_I =
-            data_.X_IBk[joint.parent].linear() * joint.X_PJ.linear() * joint.axis_J;
-        w_F_I += axis_I * sensors.qd[j];
-        v_rel_I += J_.col(6 + j) * sensors.qd[j];
+      for (size_t k = 0; k < leg.joints.size(); ++k) {
+        const int j = leg.joints[k];
+        w_F_I += data_.axis_I[j] * sensors.qd[j];
+        v_rel_I += J_leg_I_.col(static_cast<Eigen::Index>(k)) * sensors.qd[j];
       }
       v_rel_I += w_I.cross(p_IC_I - ekf_.p_IB_I());
       const double rolling = wheel.radius * (omega_rel + w_F_I.dot(a_I));
@@ -378,7 +372,8 @@ class EkfEstimator final : public StateEstimator {
   const SkateModel* skate_{nullptr};
   LegOdometryEkf ekf_;
   RobotData data_;
-  Eigen::MatrixXd J_;
+  // A wheel centre's Jacobian, its leg's columns (UpdateWheelSpeeds).
+  Eigen::Matrix<double, 3, Eigen::Dynamic, 0, 3, kMaxLegJoints> J_leg_I_;
   Eigen::VectorXd Q_;
   double gravity_{9.81};
   double attitude_noise_{0.01};

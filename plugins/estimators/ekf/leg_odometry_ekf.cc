@@ -21,11 +21,34 @@ void SubtractOuter(const Eigen::Matrix<double, Eigen::Dynamic, M, 0, kMaxState, 
                    LegOdometryEkf::StateCov* P) {
   static_assert(M == 1 || M == 3);
   const int n = static_cast<int>(P->rows());
-  for (int j = 0; j < n; ++j) {
-    if constexpr (M == 1) {
-      P->col(j) -= L(j) * K;
-    } else {
-      P->col(j) -= K.col(0) * L(j, 0) + K.col(1) * L(j, 1) + K.col(2) * L(j, 2);
+  const double* k = K.data();  // column-major, n rows
+  double* p = P->data();       // column-major, n rows (the outer stride of this storage)
+  // Two columns of P a pass, so each of K's coefficients is loaded once for both.
+  int j = 0;
+  for (; j + 1 < n; j += 2) {
+    double* p0 = p + static_cast<std::ptrdiff_t>(j) * n;
+    double* p1 = p0 + n;
+    double a0[M], a1[M];
+    for (int c = 0; c < M; ++c) {
+      a0[c] = L(j, c);
+      a1[c] = L(j + 1, c);
+    }
+    for (int i = 0; i < n; ++i) {
+      double s0 = 0.0, s1 = 0.0;
+      for (int c = 0; c < M; ++c) {
+        s0 += k[i + c * n] * a0[c];
+        s1 += k[i + c * n] * a1[c];
+      }
+      p0[i] -= s0;
+      p1[i] -= s1;
+    }
+  }
+  for (; j < n; ++j) {
+    double* p0 = p + static_cast<std::ptrdiff_t>(j) * n;
+    for (int i = 0; i < n; ++i) {
+      double s0 = 0.0;
+      for (int c = 0; c < M; ++c) s0 += k[i + c * n] * L(j, c);
+      p0[i] -= s0;
     }
   }
 }
@@ -38,6 +61,7 @@ void LegOdometryEkf::Configure(int num_legs, const EkfNoise& noise, const Eigen:
   noise_ = noise;
   g_I_ = g_I;
   P_.setZero(n_, n_);
+  left_.setZero(n_, 6);
   Reset(Eigen::Vector3d::Zero(), Eigen::Quaterniond::Identity(), nullptr);
 }
 
@@ -74,7 +98,7 @@ void LegOdometryEkf::Predict(const Eigen::Vector3d& f_meas_B, const Eigen::Vecto
   //   δp_i' = δp_i + dt s sᵀ δv + dt ((sᵀu)(n × s) + ((n × s)ᵀu) s) nᵀ R δθ   (gliding, below)
   const Eigen::Matrix3d A_vtheta = -R_ * Skew(f_B) * dt;
   const Eigen::Matrix3d A_vba = -R_ * dt;
-  const Eigen::Matrix3d A_thetatheta = QuaternionExp(-w_B * dt).toRotationMatrix();
+  const Eigen::Matrix3d A_thetatheta = RotationExp(-w_B * dt);
   // A gliding contact moves along its glide s with the torso's velocity there, u = v + ω_n × r
   // (ω_n the yaw rate; the legs' own motion is its process noise): the glide is the skate's, so the
   // contact's motion across it is what leg odometry sees. s is the torso's heading on the ground: a
@@ -100,39 +124,43 @@ void LegOdometryEkf::Predict(const Eigen::Vector3d& f_meas_B, const Eigen::Vecto
   }
   p_ += v_ * dt + 0.5 * a_I * dt * dt;
   v_ += a_I * dt;
-  R_ = R_ * QuaternionExp(w_B * dt).toRotationMatrix();
+  R_ = R_ * RotationExp(w_B * dt);
   // Keep R orthonormal against round-off.
   const Eigen::Quaterniond q(R_);
   R_ = q.normalized().toRotationMatrix();
 
   // P' = F P Fᵀ + Q, applying F's changed rows only (the rows of δp, δv, δθ and of each
   // gliding foot): first to P's rows (F P), then to its columns ((F P) Fᵀ), each pass down
-  // contiguous columns, with no transposed copy.
-  top_ = P_.topRows(15);  // F P
-  P_.middleRows<3>(kP) = top_.middleRows<3>(kP) + dt * top_.middleRows<3>(kV);
-  // 3×3 by 3×n: coefficient by coefficient (Eigen's general product costs more to set up for
-  // these than it computes).
-  P_.middleRows<3>(kV) = top_.middleRows<3>(kV) + A_vtheta.lazyProduct(top_.middleRows<3>(kTheta)) +
-                         A_vba.lazyProduct(top_.middleRows<3>(kBa));
-  P_.middleRows<3>(kTheta) =
-      A_thetatheta.lazyProduct(top_.middleRows<3>(kTheta)) - dt * top_.middleRows<3>(kBg);
+  // contiguous columns, with no transposed copy: the rows' pass takes one column at a time
+  // (its first 15 entries are all F's rows read), the columns' pass whole columns.
+  for (int j = 0; j < n_; ++j) {  // F P: column by column, F's rows read the column's head
+    auto P_j = P_.col(j);
+    const Eigen::Matrix<double, 15, 1> t = P_j.head<15>();
+    P_j.segment<3>(kP) = t.segment<3>(kP) + dt * t.segment<3>(kV);
+    P_j.segment<3>(kV) =
+        t.segment<3>(kV) + A_vtheta * t.segment<3>(kTheta) + A_vba * t.segment<3>(kBa);
+    P_j.segment<3>(kTheta) = A_thetatheta * t.segment<3>(kTheta) - dt * t.segment<3>(kBg);
+    for (int g = 0; g < gliding; ++g) {
+      const GlideRows& r = glide_rows_[g];
+      P_j.segment<3>(Foot(r.leg)) += r.F_v * t.segment<3>(kV) + r.F_theta * t.segment<3>(kTheta);
+    }
+  }
+  // (F P) Fᵀ: the columns of δv and δθ are read after they change, so they are kept; the others
+  // are read before (δp's, the feet's) or never change (the biases').
+  left_.leftCols<3>() = P_.middleCols<3>(kV);
+  left_.rightCols<3>() = P_.middleCols<3>(kTheta);
+  const auto V = left_.leftCols<3>();
+  const auto Theta = left_.rightCols<3>();
   for (int g = 0; g < gliding; ++g) {
     const GlideRows& r = glide_rows_[g];
-    P_.middleRows<3>(Foot(r.leg)) += r.F_v.lazyProduct(top_.middleRows<3>(kV)) +
-                                     r.F_theta.lazyProduct(top_.middleRows<3>(kTheta));
+    P_.middleCols<3>(Foot(r.leg)) +=
+        V.lazyProduct(r.F_v.transpose()) + Theta.lazyProduct(r.F_theta.transpose());
   }
-  left_ = P_.leftCols(15);  // (F P) Fᵀ
-  P_.middleCols<3>(kP) = left_.middleCols<3>(kP) + dt * left_.middleCols<3>(kV);
-  P_.middleCols<3>(kV) = left_.middleCols<3>(kV) +
-                         left_.middleCols<3>(kTheta).lazyProduct(A_vtheta.transpose()) +
-                         left_.middleCols<3>(kBa).lazyProduct(A_vba.transpose());
-  P_.middleCols<3>(kTheta) = left_.middleCols<3>(kTheta).lazyProduct(A_thetatheta.transpose()) -
-                             dt * left_.middleCols<3>(kBg);
-  for (int g = 0; g < gliding; ++g) {
-    const GlideRows& r = glide_rows_[g];
-    P_.middleCols<3>(Foot(r.leg)) += left_.middleCols<3>(kV).lazyProduct(r.F_v.transpose()) +
-                                     left_.middleCols<3>(kTheta).lazyProduct(r.F_theta.transpose());
-  }
+  P_.middleCols<3>(kP) += dt * V;
+  P_.middleCols<3>(kV) = V + Theta.lazyProduct(A_vtheta.transpose()) +
+                         P_.middleCols<3>(kBa).lazyProduct(A_vba.transpose());
+  P_.middleCols<3>(kTheta) =
+      Theta.lazyProduct(A_thetatheta.transpose()) - dt * P_.middleCols<3>(kBg);
   // Symmetric again (the round-off of the two passes): the lower triangle mirrored. Then Q,
   // which is block-diagonal.
   P_.triangularView<Eigen::StrictlyUpper>() = P_.transpose();
@@ -158,18 +186,16 @@ void LegOdometryEkf::UpdateContact(int leg, const Eigen::Vector3d& p_BWi_B) {
   const Eigen::Vector3d d_I = feet_[leg] - p_;
   const Eigen::Vector3d predicted_B = R_.transpose() * d_I;
   const Eigen::Vector3d residual = p_BWi_B - predicted_B;
-  // H: ∂/∂δp = -Rᵀ, ∂/∂δθ = [Rᵀ d]×, ∂/∂δp_i = Rᵀ, zero elsewhere.
-  const Eigen::Matrix3d H_p = -R_.transpose();
+  // H: ∂/∂δp = -Rᵀ, ∂/∂δθ = [Rᵀ d]×, ∂/∂δp_i = Rᵀ, zero elsewhere. The position's and the
+  // foot's blocks are opposite: P Hᵀ = (P_i - P_p) R + P_θ H_θᵀ, one product fewer (n×3 by
+  // 3×3: coefficient-wise products, see SubtractOuter).
   const Eigen::Matrix3d H_theta = Skew(predicted_B);
-  const Eigen::Matrix3d H_foot = R_.transpose();
-  // P Hᵀ from H's three non-zero blocks (n×3 by 3×3: coefficient-wise products, see
-  // SubtractOuter).
+  const int f = Foot(leg);
   const Eigen::Matrix<double, Eigen::Dynamic, 3, 0, kMaxState, 3> PHt =
-      P_.middleCols<3>(kP).lazyProduct(H_p.transpose()) +
-      P_.middleCols<3>(kTheta).lazyProduct(H_theta.transpose()) +
-      P_.middleCols<3>(Foot(leg)).lazyProduct(H_foot.transpose());
-  Eigen::Matrix3d S = H_p * PHt.middleRows<3>(kP) + H_theta * PHt.middleRows<3>(kTheta) +
-                      H_foot * PHt.middleRows(Foot(leg), 3);
+      (P_.middleCols<3>(f) - P_.middleCols<3>(kP)).lazyProduct(R_) +
+      P_.middleCols<3>(kTheta).lazyProduct(H_theta.transpose());
+  Eigen::Matrix3d S = R_.transpose() * (PHt.middleRows<3>(f) - PHt.middleRows<3>(kP)) +
+                      H_theta * PHt.middleRows<3>(kTheta);
   S.diagonal().array() += noise_.kinematics * noise_.kinematics;
   const Eigen::Matrix<double, Eigen::Dynamic, 3, 0, kMaxState, 3> K = PHt.lazyProduct(S.inverse());
   ApplyCorrection(K.lazyProduct(residual));
@@ -241,7 +267,7 @@ void LegOdometryEkf::ApplyCorrection(
     const Eigen::Matrix<double, Eigen::Dynamic, 1, 0, kMaxState, 1>& dx) {
   p_ += dx.segment<3>(kP);
   v_ += dx.segment<3>(kV);
-  R_ = R_ * QuaternionExp(dx.segment<3>(kTheta)).toRotationMatrix();
+  R_ = R_ * RotationExp(dx.segment<3>(kTheta));
   b_a_ += dx.segment<3>(kBa);
   b_g_ += dx.segment<3>(kBg);
   for (int i = 0; i < num_legs_; ++i) feet_[i] += dx.segment<3>(Foot(i));

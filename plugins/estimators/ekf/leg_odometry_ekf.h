@@ -84,9 +84,8 @@ class LegOdometryEkf {
   Eigen::Matrix3d R_;
   Eigen::Vector3d feet_[kMaxLegs];
   StateCov P_;
-  // F P's and (F P) Fᵀ's inputs (Predict).
-  Eigen::Matrix<double, 15, Eigen::Dynamic, 0, 15, kMaxState> top_;
-  Eigen::Matrix<double, Eigen::Dynamic, 15, 0, kMaxState, 15> left_;
+  // The columns of δv and δθ of F P, before (F P) Fᵀ changes them (Predict).
+  Eigen::Matrix<double, Eigen::Dynamic, 6, 0, kMaxState, 6> left_;
   // A gliding contact's rows of F (Predict).
   struct GlideRows {
     int leg{0};

@@ -37,6 +37,26 @@ inline Eigen::Quaterniond QuaternionExp(const Eigen::Vector3d& rotation_vector) 
   return Eigen::Quaterniond(Eigen::AngleAxisd(angle, rotation_vector / angle));
 }
 
+// The rotation matrix of a rotation vector r (Rodrigues): I + (sin θ / θ) [r]× +
+// ((1 - cos θ) / θ²) [r]×², θ = |r|. Below 1e-3 rad both coefficients from their Taylor series
+// to θ⁶ (the next term is below 1e-24, under double round-off), with no sin or cos: an
+// estimator's corrections are that small, and a control tick takes several.
+inline Eigen::Matrix3d RotationExp(const Eigen::Vector3d& r) {
+  const double t2 = r.squaredNorm();
+  double a, b;  // sin θ / θ, (1 - cos θ) / θ²
+  if (t2 < 1e-6) {
+    a = 1.0 - t2 / 6.0 * (1.0 - t2 / 20.0 * (1.0 - t2 / 42.0));
+    b = 0.5 * (1.0 - t2 / 12.0 * (1.0 - t2 / 30.0 * (1.0 - t2 / 56.0)));
+  } else {
+    const double t = std::sqrt(t2);
+    const double h = std::sin(0.5 * t) / t;  // 1 - cos θ = 2 sin²(θ/2), without cancellation
+    a = std::sin(t) / t;
+    b = 2.0 * h * h;
+  }
+  const Eigen::Matrix3d K = Skew(r);
+  return Eigen::Matrix3d::Identity() + a * K + b * (K * K);
+}
+
 // q_d ⊟ q: rotation vector r with Exp(r) · q = q_d (both orientations of the same frame
 // relative to a common frame A; r is expressed in A).
 inline Eigen::Vector3d BoxMinus(const Eigen::Quaterniond& q_d, const Eigen::Quaterniond& q) {

@@ -101,6 +101,11 @@ class SKATE_API RobotModel {
   // 3 × (6 + n) Jacobian of a point P fixed to body `body`, at p_IP_I. Real-time safe.
   void PointJacobian(const RobotData& data, int body, const Eigen::Vector3d& p_IP_I,
                      Eigen::Ref<Eigen::MatrixXd> J) const;
+  // The columns of leg `leg`'s joints (hip to foot) of the Jacobian of a point P fixed to the
+  // leg's foot body, at p_IP_I (in I, m/rad): the leg's part of PointJacobian, without the
+  // base's columns or the other legs' zeros. Real-time safe.
+  void LegJacobian(const RobotData& data, int leg, const Eigen::Vector3d& p_IP_I,
+                   Eigen::Matrix<double, 3, Eigen::Dynamic, 0, 3, kMaxLegJoints>* J_leg_I) const;
   // Σ_k J_Skᵀ m_k g_I: the generalized force of gravity on every body (6 + n).
   void GravityGeneralizedForce(const RobotData& data, const Eigen::Vector3d& g_I,
                                Eigen::Ref<Eigen::VectorXd> out) const;
