@@ -1,6 +1,23 @@
 #include "skate/evaluation/log_schema.h"
 
+#include <charconv>
+
 namespace skate::evaluation::logs {
+
+void AppendNumber(double v, std::string* out) {
+  char buffer[32];  // the shortest form of a double is at most 24 characters
+  buffer[0] = ',';
+  const std::to_chars_result r = std::to_chars(buffer + 1, buffer + sizeof(buffer), v);
+  out->append(buffer, static_cast<size_t>(r.ptr - buffer));
+}
+
+void AppendInteger(long long v, std::string* out) {
+  char buffer[24];
+  buffer[0] = ',';
+  const std::to_chars_result r = std::to_chars(buffer + 1, buffer + sizeof(buffer), v);
+  out->append(buffer, static_cast<size_t>(r.ptr - buffer));
+}
+
 namespace {
 
 constexpr const char* kVectorAxes[] = {"_x", "_y", "_z"};

@@ -33,6 +33,7 @@ HostLog::HostLog(const std::string& dir, const std::vector<std::string>& joints,
     std::setvbuf(*o.file, nullptr, _IOFBF, kFileBuffer);
     std::fputs(logs::Header(o.schema, joints, legs).c_str(), *o.file);
   }
+  row_.reserve(4096);
   writer_ = std::thread([this] { Run(); });
 }
 
@@ -94,42 +95,58 @@ void HostLog::Run() {
 }
 
 void HostLog::Write(const LogRecord& r) {
+  using evaluation::logs::AppendInteger;
+  using evaluation::logs::AppendNumber;
   const int n = r.num_joints, legs = r.num_legs;
-  std::fprintf(sensors_, "%lld,%.17g", static_cast<long long>(r.step), r.time);
+  std::string& row = row_;
+  auto begin_row = [&] {
+    row.clear();
+    row.append(std::to_string(r.step));
+    AppendNumber(r.time, &row);
+  };
+  auto end_row = [&](std::FILE* f) {
+    row.push_back('\n');
+    std::fwrite(row.data(), 1, row.size(), f);
+  };
+
+  begin_row();
   for (const auto* a : {&r.q, &r.qd, &r.tau}) {
-    for (int j = 0; j < n; ++j) std::fprintf(sensors_, ",%.17g", (*a)[j]);
+    for (int j = 0; j < n; ++j) AppendNumber((*a)[j], &row);
   }
-  for (double v : r.imu_q) std::fprintf(sensors_, ",%.17g", v);
-  for (double v : r.imu_w) std::fprintf(sensors_, ",%.17g", v);
-  for (double v : r.imu_a) std::fprintf(sensors_, ",%.17g", v);
-  std::fprintf(sensors_, "\n");
+  for (double v : r.imu_q) AppendNumber(v, &row);
+  for (double v : r.imu_w) AppendNumber(v, &row);
+  for (double v : r.imu_a) AppendNumber(v, &row);
+  end_row(sensors_);
 
-  std::fprintf(estimate_, "%lld,%.17g", static_cast<long long>(r.step), r.time);
-  for (double v : r.p_est) std::fprintf(estimate_, ",%.17g", v);
-  for (double v : r.q_est) std::fprintf(estimate_, ",%.17g", v);
-  for (double v : r.v_est) std::fprintf(estimate_, ",%.17g", v);
-  for (double v : r.w_est) std::fprintf(estimate_, ",%.17g", v);
-  for (double v : r.terrain_n) std::fprintf(estimate_, ",%.17g", v);
-  std::fprintf(estimate_, ",%.17g", r.terrain_offset);
-  for (int i = 0; i < legs; ++i) std::fprintf(estimate_, ",%d", r.contact[i]);
-  std::fprintf(estimate_, "\n");
+  begin_row();
+  for (double v : r.p_est) AppendNumber(v, &row);
+  for (double v : r.q_est) AppendNumber(v, &row);
+  for (double v : r.v_est) AppendNumber(v, &row);
+  for (double v : r.w_est) AppendNumber(v, &row);
+  for (double v : r.terrain_n) AppendNumber(v, &row);
+  AppendNumber(r.terrain_offset, &row);
+  for (int i = 0; i < legs; ++i) AppendInteger(r.contact[i], &row);
+  end_row(estimate_);
 
-  std::fprintf(plan_, "%lld,%.17g", static_cast<long long>(r.step), r.time);
-  for (double v : r.p_ref_C) std::fprintf(plan_, ",%.17g", v);
-  for (double v : r.v_ref_C) std::fprintf(plan_, ",%.17g", v);
-  for (double v : r.q_ref_CB) std::fprintf(plan_, ",%.17g", v);
+  begin_row();
+  for (double v : r.p_ref_C) AppendNumber(v, &row);
+  for (double v : r.v_ref_C) AppendNumber(v, &row);
+  for (double v : r.q_ref_CB) AppendNumber(v, &row);
   for (int i = 0; i < legs; ++i) {
-    std::fprintf(plan_, ",%d,%.17g,%.17g,%.17g", r.phase[i], r.p_BWi_C[i][0], r.p_BWi_C[i][1],
-                 r.p_BWi_C[i][2]);
+    AppendInteger(r.phase[i], &row);
+    for (double v : r.p_BWi_C[i]) AppendNumber(v, &row);
   }
-  std::fprintf(plan_, ",%.17g,%.17g,%.17g,%d\n", r.v_forward, r.v_lateral, r.yaw_rate,
-               r.skate_mode);
+  AppendNumber(r.v_forward, &row);
+  AppendNumber(r.v_lateral, &row);
+  AppendNumber(r.yaw_rate, &row);
+  AppendInteger(r.skate_mode, &row);
+  end_row(plan_);
 
-  std::fprintf(commands_, "%lld,%.17g", static_cast<long long>(r.step), r.time);
-  for (int j = 0; j < n; ++j) std::fprintf(commands_, ",%d", r.mode[j]);
-  for (int j = 0; j < n; ++j) std::fprintf(commands_, ",%.17g", r.tau_ff[j]);
-  for (int j = 0; j < n; ++j) std::fprintf(commands_, ",%.17g", r.q_d[j]);
-  std::fprintf(commands_, "\n");
+  begin_row();
+  for (int j = 0; j < n; ++j) AppendInteger(r.mode[j], &row);
+  for (int j = 0; j < n; ++j) AppendNumber(r.tau_ff[j], &row);
+  for (int j = 0; j < n; ++j) AppendNumber(r.q_d[j], &row);
+  end_row(commands_);
   std::fprintf(timing_, "%lld,%.9f\n", static_cast<long long>(r.step), r.compute_time);
 }
 

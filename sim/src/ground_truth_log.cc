@@ -7,11 +7,7 @@
 namespace skate::sim {
 namespace {
 
-void Append(double v, std::string* out) {
-  char buffer[32];
-  const int n = std::snprintf(buffer, sizeof(buffer), ",%.17g", v);
-  out->append(buffer, static_cast<size_t>(n));
-}
+void Append(double v, std::string* out) { evaluation::logs::AppendNumber(v, out); }
 
 void Append3(const Eigen::Vector3d& v, std::string* out) {
   for (int i = 0; i < 3; ++i) Append(v[i], out);

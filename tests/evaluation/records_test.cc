@@ -4,9 +4,14 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <limits>
+#include <random>
 
+#include "skate/evaluation/log_schema.h"
 #include "skate/evaluation/log_table.h"
 #include "skate/evaluation/provenance.h"
 #include "skate/evaluation/run_logs.h"
@@ -45,6 +50,43 @@ TEST(LogSchema, NamesFollowTheMonogramConventions) {
   EXPECT_EQ(commands[6], "tau_ff_A_1");
 }
 
+TEST(LogSchema, ANumberIsItsShortestTextAndReadsBackExactly) {
+  auto text = [](double v) {
+    std::string s;
+    logs::AppendNumber(v, &s);
+    return s;
+  };
+  EXPECT_EQ(text(0.400374), ",0.400374");  // %.17g printed 0.40037400000000001
+  EXPECT_EQ(text(1.0), ",1");
+  EXPECT_EQ(text(-7.25), ",-7.25");
+  EXPECT_EQ(text(0.0025), ",0.0025");
+  std::string integer;
+  logs::AppendInteger(-12, &integer);
+  EXPECT_EQ(integer, ",-12");
+  // Every magnitude a log holds, and the extremes: strtod gives back the very same double.
+  std::mt19937_64 rng(11);
+  std::uniform_real_distribution<double> mantissa(-1.0, 1.0);
+  std::uniform_int_distribution<int> exponent(-300, 300);
+  std::vector<double> values = {0.0,
+                                -0.0,
+                                std::numeric_limits<double>::min(),
+                                std::numeric_limits<double>::denorm_min(),
+                                std::numeric_limits<double>::max(),
+                                -std::numeric_limits<double>::max(),
+                                std::numeric_limits<double>::epsilon(),
+                                1.0 / 3.0};
+  for (int i = 0; i < 20000; ++i) values.push_back(std::ldexp(mantissa(rng), exponent(rng)));
+  for (double v : values) {
+    const std::string s = text(v);
+    ASSERT_EQ(s[0], ',');
+    char* end = nullptr;
+    const double back = std::strtod(s.c_str() + 1, &end);
+    ASSERT_EQ(*end, '\0') << s;
+    ASSERT_EQ(back, v) << s;
+    ASSERT_EQ(std::signbit(back), std::signbit(v)) << s;
+  }
+}
+
 TEST(LogSchema, TheHostLogWritesWhatTheSchemaReadsBack) {
   const std::string dir = TempDir("host_log");
   {
@@ -76,7 +118,7 @@ TEST(LogSchema, TheHostLogWritesWhatTheSchemaReadsBack) {
   EXPECT_EQ(plan.At(0, plan.Column(p::kMode)), 1.0);
   const LogTable sensors =
       LogTable::Load(dir + "/sensors.csv", logs::sensors::kLog, kJoints, kLegs);
-  EXPECT_DOUBLE_EQ(sensors.At(2, sensors.Column(logs::sensors::kQ, "B_1")), 0.2);
+  EXPECT_EQ(sensors.At(2, sensors.Column(logs::sensors::kQ, "B_1")), 0.1 * 2);  // exactly
   const LogTable commands =
       LogTable::Load(dir + "/commands.csv", logs::commands::kLog, kJoints, kLegs);
   EXPECT_EQ(commands.At(0, commands.Column(logs::commands::kTauFf, "B_2")), -7.25);

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdlib>
 #include <filesystem>
 
 #include "sim_test_util.h"
@@ -246,6 +247,17 @@ TEST(GroundTruthLog, HeaderMatchesRows) {
   GroundTruthLog::AppendRow(sim.ground_truth(), &row);
   EXPECT_EQ(std::count(header.begin(), header.end(), ','), std::count(row.begin(), row.end(), ','));
   EXPECT_EQ(row.rfind("1,", 0), 0u);
+  // The row holds the truth exactly: the torso's position read back is the simulator's, bit
+  // for bit (columns: step, time, p_IB_I).
+  std::vector<double> values;
+  for (const char* p = row.c_str(); *p != '\0' && *p != '\n';) {
+    char* end = nullptr;
+    values.push_back(std::strtod(p, &end));
+    p = *end == ',' ? end + 1 : end;
+  }
+  ASSERT_GE(values.size(), 5u);
+  EXPECT_EQ(values[1], sim.ground_truth().time);
+  EXPECT_EQ(Eigen::Vector3d(values[2], values[3], values[4]), sim.ground_truth().p_IB_I);
 }
 
 }  // namespace

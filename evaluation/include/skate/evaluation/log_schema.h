@@ -7,8 +7,8 @@
 // axis suffix: _x _y _z for a vector, _w _x _y _z for a quaternion. A per-joint field is
 // <field>_<joint>, all joints of one field together in the robot model's joint order. A
 // per-leg field is <leg>_<field>; consecutive per-leg fields form a block that repeats leg
-// after leg, in config order. Numbers are printed with 17 significant digits (%.17g), so two
-// identical runs give identical files.
+// after leg, in config order. A number is printed as the shortest text that reads back as the
+// same double (AppendNumber), so a log loses nothing and two identical runs give identical files.
 
 #include <span>
 #include <string>
@@ -40,6 +40,13 @@ std::string Header(const LogFile& log, const std::vector<std::string>& joints,
                    const std::vector<std::string>& legs);
 // The name of one column: `who` is the joint or leg for a repeated field, `axis` the component.
 std::string ColumnName(const Field& field, std::string_view who = {}, int axis = 0);
+
+// Appends "," and v as the shortest text that strtod reads back as exactly v (std::to_chars:
+// "0.400374", not %.17g's "0.40037400000000001", and several times faster to print). No
+// allocation once *out has the capacity.
+void AppendNumber(double v, std::string* out);
+// Appends "," and the integer v.
+void AppendInteger(long long v, std::string* out);
 
 inline constexpr Field kStep{"step", Shape::kInteger};
 inline constexpr Field kTime{"time"};  // s, robot time

@@ -82,6 +82,7 @@ class HostLog {
   std::FILE* plan_{nullptr};
   std::FILE* commands_{nullptr};
   std::FILE* timing_{nullptr};
+  std::string row_;  // the writer thread's row being formatted (reserved: no allocation)
   std::thread writer_;
 };
 
