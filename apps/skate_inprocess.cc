@@ -55,11 +55,13 @@ int main(int argc, char** argv) {
     setup.loop.period = 1.0 / simulation->config.control_hz;
     setup.loop.steps = simulation->steps;
     setup.name = "skate-inprocess";
-    const auto wall_start = std::chrono::steady_clock::now();
     const runtime::ControllerOutcome outcome = runtime::RunController(setup);
+    // The loop and its logs' closing, as skate-sim times its own: not the set-up before it.
+    const auto close_start = std::chrono::steady_clock::now();
     log->Close();
     const double wall =
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+        outcome.loop_wall_s +
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - close_start).count();
     // The controller is the only possible reader of the truth here: it read it or it did not.
     evaluation::WriteSummary(report + "/" + evaluation::SimSummary::kFile,
                              runtime::MakeSimSummary(*simulation, link.steps_taken(), wall, 0,

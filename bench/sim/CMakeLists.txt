@@ -12,3 +12,12 @@ target_compile_definitions(sim_step_bench PRIVATE
 target_include_directories(sim_step_bench PRIVATE ${PROJECT_SOURCE_DIR}/tests/sim)
 skate_set_warnings(sim_step_bench)
 add_dependencies(sim_step_bench skate_skates)
+
+# Physics alone on a skating run: a closed-loop run's commands replayed (physics_replay_bench.cc).
+add_executable(skate-bench-physics physics_replay_bench.cc)
+target_link_libraries(skate-bench-physics PRIVATE skate::runtime_sim)
+target_compile_definitions(skate-bench-physics PRIVATE
+  SKATE_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  SKATE_PLUGIN_BUILD_DIR="${SKATE_PLUGIN_OUTPUT_DIR}")
+skate_set_warnings(skate-bench-physics)
+add_dependencies(skate-bench-physics skate_skates skate_ekf skate_skating_planner skate_vmc)

@@ -1,5 +1,6 @@
 #include "skate/runtime/controller_process.h"
 
+#include <chrono>
 #include <cstdio>
 #include <memory>
 
@@ -22,8 +23,11 @@ ControllerOutcome RunController(const ControllerSetup& setup) {
   ControllerNode node(&loop, setup.operator_source, log.get(), setup.status,
                       driver.mutable_timing(), node_options);
   ControllerOutcome outcome;
+  const auto wall_start = std::chrono::steady_clock::now();
   outcome.result = driver.Run(*setup.link, node);
   if (log) log->Close();
+  outcome.loop_wall_s =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
   outcome.exit_code = ControllerExitCode(loop, outcome.result);
   outcome.summary = MakeHostSummary(loop, driver.timing(), log.get(), *setup.operator_source,
                                     outcome.result, outcome.exit_code);

@@ -28,6 +28,9 @@ struct ControllerOutcome {
   LoopResult result;
   evaluation::HostSummary summary;
   int exit_code{0};
+  // Wall-clock seconds of the loop and of closing its logs (not the set-up before it): what
+  // skate-sim's real-time factor measures too.
+  double loop_wall_s{0.0};
 };
 
 // Runs until the loop ends and writes host_summary.json (throws when it cannot be written, or
