@@ -9,7 +9,8 @@ foreach(scenario ${SKATE_SCENARIOS})
   set_tests_properties(regression.${name} PROPERTIES LABELS regression TIMEOUT 600)
 endforeach()
 
-# The whole loop is deterministic: two runs with one seed, identical logs (timing aside).
+# The whole loop is deterministic: two runs over DDS and one in process with one seed, identical
+# logs (timing aside).
 add_test(NAME regression.determinism
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/determinism.sh $<TARGET_FILE:skate>
                  ${PROJECT_SOURCE_DIR}/configs/scenarios/wheels_straight.xml
