@@ -33,6 +33,14 @@ void FillRecord(const SensorFrame& s, const ControlLoop& loop, const OperatorCom
   r->imu_q = {s.imu.q_IB.w(), s.imu.q_IB.x(), s.imu.q_IB.y(), s.imu.q_IB.z()};
   r->imu_w = {s.imu.w_IB_B.x(), s.imu.w_IB_B.y(), s.imu.w_IB_B.z()};
   r->imu_a = {s.imu.a_IB_B.x(), s.imu.a_IB_B.y(), s.imu.a_IB_B.z()};
+  r->wheel_encoders = s.wheel_encoders.present;
+  for (int i = 0; i < legs; ++i) {
+    r->wheel_angle[i] = s.wheel_encoders.Has(i) ? s.wheel_encoders.angle[i] : 0.0;
+  }
+  r->odometry_sequence = s.odometry.sequence;
+  r->odometry_time = s.odometry.time;
+  r->odometry_v = {s.odometry.v_IB_B.x(), s.odometry.v_IB_B.y(), s.odometry.v_IB_B.z()};
+  for (int k = 0; k < 9; ++k) r->odometry_cov[k] = s.odometry.cov_B(k / 3, k % 3);
   r->p_est = {e.p_IB_I.x(), e.p_IB_I.y(), e.p_IB_I.z()};
   r->q_est = {e.q_IB.w(), e.q_IB.x(), e.q_IB.y(), e.q_IB.z()};
   r->v_est = {e.v_IB_I.x(), e.v_IB_I.y(), e.v_IB_I.z()};

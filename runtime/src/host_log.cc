@@ -116,6 +116,14 @@ void HostLog::Write(const LogRecord& r) {
   for (double v : r.imu_q) AppendNumber(v, &row);
   for (double v : r.imu_w) AppendNumber(v, &row);
   for (double v : r.imu_a) AppendNumber(v, &row);
+  for (int i = 0; i < legs; ++i) {
+    AppendInteger((r.wheel_encoders >> i) & 1u, &row);
+    AppendNumber(r.wheel_angle[i], &row);
+  }
+  AppendInteger(static_cast<long long>(r.odometry_sequence), &row);
+  AppendNumber(r.odometry_time, &row);
+  for (double v : r.odometry_v) AppendNumber(v, &row);
+  for (double v : r.odometry_cov) AppendNumber(v, &row);
   end_row(sensors_);
 
   begin_row();

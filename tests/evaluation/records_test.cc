@@ -103,6 +103,11 @@ TEST(LogSchema, TheHostLogWritesWhatTheSchemaReadsBack) {
       r.p_BWi_C[1] = {0.3, -0.2, -0.5};
       r.tau_ff[3] = -7.25;
       r.skate_mode = 1;
+      r.wheel_encoders = 0b10;  // leg B only
+      r.wheel_angle[1] = 3.25 * k;
+      r.odometry_sequence = static_cast<std::uint64_t>(k);
+      r.odometry_v = {0.4, -0.1, 0.0};
+      r.odometry_cov[4] = 2.5e-3;  // (y, y)
       ASSERT_TRUE(log.Push(r));
     }
     log.Close();
@@ -119,6 +124,13 @@ TEST(LogSchema, TheHostLogWritesWhatTheSchemaReadsBack) {
   const LogTable sensors =
       LogTable::Load(dir + "/sensors.csv", logs::sensors::kLog, kJoints, kLegs);
   EXPECT_EQ(sensors.At(2, sensors.Column(logs::sensors::kQ, "B_1")), 0.1 * 2);  // exactly
+  namespace sn = logs::sensors;
+  EXPECT_EQ(sensors.At(2, sensors.Column(sn::kWheelEncoder, "A")), 0.0);
+  EXPECT_EQ(sensors.At(2, sensors.Column(sn::kWheelEncoder, "B")), 1.0);
+  EXPECT_EQ(sensors.At(2, sensors.Column(sn::kWheelAngle, "B")), 6.5);
+  EXPECT_EQ(sensors.At(2, sensors.Column(sn::kOdometrySequence)), 2.0);
+  EXPECT_EQ(sensors.Vector3(1, sensors.Column(sn::kOdometryV_IB_B)), Eigen::Vector3d(0.4, -0.1, 0));
+  EXPECT_EQ(sensors.Vector3(1, sensors.Column(sn::kOdometryCovY)), Eigen::Vector3d(0, 2.5e-3, 0));
   const LogTable commands =
       LogTable::Load(dir + "/commands.csv", logs::commands::kLog, kJoints, kLegs);
   EXPECT_EQ(commands.At(0, commands.Column(logs::commands::kTauFf, "B_2")), -7.25);

@@ -89,7 +89,33 @@ inline constexpr Field kTau{"tau", Shape::kScalar, Repeat::kPerJoint};
 inline constexpr Field kImuQ_IB{"imu_q_IB", Shape::kQuaternion};
 inline constexpr Field kImuW_IB_B{"imu_w_IB_B", Shape::kVector3};
 inline constexpr Field kImuA_IB_B{"imu_a_IB_B", Shape::kVector3};  // specific force
-inline constexpr Field kFields[] = {kStep, kTime, kQ, kQd, kTau, kImuQ_IB, kImuW_IB_B, kImuA_IB_B};
+// Per leg: 1 when it has a wheel encoder, and that encoder's angle (rad; 0 without one).
+inline constexpr Field kWheelEncoder{"wheel_encoder", Shape::kInteger, Repeat::kPerLeg};
+inline constexpr Field kWheelAngle{"wheel_angle", Shape::kScalar, Repeat::kPerLeg};
+// The external velocity input (skate/odometry) the estimator had: its sequence number (0: none
+// yet), its time (s), the torso velocity in B (m/s) and the rows of its covariance ((m/s)²).
+inline constexpr Field kOdometrySequence{"odometry_sequence", Shape::kInteger};
+inline constexpr Field kOdometryTime{"odometry_time"};
+inline constexpr Field kOdometryV_IB_B{"odometry_v_IB_B", Shape::kVector3};
+inline constexpr Field kOdometryCovX{"odometry_cov_B_x", Shape::kVector3};
+inline constexpr Field kOdometryCovY{"odometry_cov_B_y", Shape::kVector3};
+inline constexpr Field kOdometryCovZ{"odometry_cov_B_z", Shape::kVector3};
+inline constexpr Field kFields[] = {kStep,
+                                    kTime,
+                                    kQ,
+                                    kQd,
+                                    kTau,
+                                    kImuQ_IB,
+                                    kImuW_IB_B,
+                                    kImuA_IB_B,
+                                    kWheelEncoder,
+                                    kWheelAngle,
+                                    kOdometrySequence,
+                                    kOdometryTime,
+                                    kOdometryV_IB_B,
+                                    kOdometryCovX,
+                                    kOdometryCovY,
+                                    kOdometryCovZ};
 inline constexpr LogFile kLog{"sensors.csv", kFields};
 }  // namespace sensors
 

@@ -27,6 +27,12 @@ struct LogRecord {
   std::array<double, kMaxJoints> q{}, qd{}, tau{};
   std::array<double, 4> imu_q{};  // w x y z
   std::array<double, 3> imu_w{}, imu_a{};
+  std::uint32_t wheel_encoders{0};  // bit i: leg i has an encoder
+  std::array<double, kMaxLegs> wheel_angle{};
+  std::uint64_t odometry_sequence{0};
+  double odometry_time{0.0};
+  std::array<double, 3> odometry_v{};
+  std::array<double, 9> odometry_cov{};  // row-major
   // estimate
   std::array<double, 3> p_est{}, v_est{}, w_est{};
   std::array<double, 4> q_est{};
