@@ -21,19 +21,19 @@
 #include <vector>
 
 #include "../../tests/support/alglib_qp.h"
+#include "../support/closed_loop_run.h"
 #include "skate/config/robot_config.h"
 #include "skate/math/so3.h"
 #include "skate/qp/dense_qp.h"
 #include "skate/robot_setup.h"
 #include "skate/runtime/control_loop.h"
-#include "skate/runtime/in_process_link.h"
 #include "skate/runtime/simulated_robot.h"
 
 namespace {
 
 using namespace skate;
 
-constexpr double kDamping = 2.0;  // N·m·s/rad, the loop's safe state (as skate-host)
+using bench::kDamping;
 
 // What a tick was doing, for the per-kind figures.
 enum class TickKind { kStand = 0, kGlide, kPush, kSwing, kCount };
@@ -65,31 +65,16 @@ Recording Record(const std::string& scenario) {
   r.scenario = scenario;
   runtime::SimulationRequest request;
   request.scenario = scenario;
-  const auto simulation = runtime::LoadSimulation(request);
-  r.config = simulation->config;
-  PluginLoader loader({SKATE_PLUGIN_BUILD_DIR});
-  ConfiguredRobot robot = ConfigureRobot(simulation->config, loader, RobotParts::kAll);
-  runtime::SimulatedRobotNode node(simulation.get(), nullptr, nullptr, {});
-  runtime::InProcessRobotLink link(&node, simulation->steps);
-  runtime::ControlLoop loop(&robot, kDamping);
-  loop.Activate();
-  link.WaitForPeer({});
-  SensorFrame sensors;
-  for (std::int64_t k = 0; k < simulation->steps; ++k) {
-    if (link.Receive(k, &sensors, {}) != runtime::LinkStatus::kOk) break;
-    const OperatorCommand op = simulation->scenario->CommandAt(k, simulation->config.control_hz);
-    const JointCommand& command = loop.Tick(sensors, op);
-    if (loop.faulted()) {
-      std::fprintf(stderr, "skate-bench-control: the recorded run faulted at step %lld: %s\n",
-                   static_cast<long long>(k), loop.fault_reason());
-      std::exit(1);
-    }
-    r.sensors.push_back(sensors);
-    r.ops.push_back(op);
-    r.tau_ff.push_back(command.tau_ff);
-    r.kind.push_back(KindOf(op, loop.plan()));
-    link.Send(command);
-  }
+  r.config =
+      bench::RunClosedLoop(request, "skate-bench-control",
+                           [&r](std::int64_t, const SensorFrame& sensors, const OperatorCommand& op,
+                                const runtime::ControlLoop& loop) {
+                             r.sensors.push_back(sensors);
+                             r.ops.push_back(op);
+                             r.tau_ff.push_back(loop.command().tau_ff);
+                             r.kind.push_back(KindOf(op, loop.plan()));
+                           })
+          .config;
   return r;
 }
 

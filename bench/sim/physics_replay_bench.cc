@@ -20,10 +20,7 @@
 #include <string>
 #include <vector>
 
-#include "skate/robot_setup.h"
-#include "skate/runtime/control_loop.h"
-#include "skate/runtime/in_process_link.h"
-#include "skate/runtime/simulated_robot.h"
+#include "../support/closed_loop_run.h"
 
 namespace {
 
@@ -37,23 +34,12 @@ struct Run {
 // The scenario closed loop, no logs: each step's command and the final torso position.
 Run RunClosedLoop(const runtime::SimulationRequest& request) {
   Run run;
-  const auto simulation = runtime::LoadSimulation(request);
-  PluginLoader loader({SKATE_PLUGIN_BUILD_DIR});
-  ConfiguredRobot robot = ConfigureRobot(simulation->config, loader, RobotParts::kAll);
-  runtime::SimulatedRobotNode node(simulation.get(), nullptr, nullptr, {});
-  runtime::InProcessRobotLink link(&node, simulation->steps);
-  runtime::ControlLoop loop(&robot, 2.0);
-  loop.Activate();
-  link.WaitForPeer({});
-  SensorFrame sensors;
-  for (std::int64_t k = 0; k < simulation->steps; ++k) {
-    if (link.Receive(k, &sensors, {}) != runtime::LinkStatus::kOk) break;
-    const OperatorCommand op = simulation->scenario->CommandAt(k, simulation->config.control_hz);
-    const JointCommand& command = loop.Tick(sensors, op);
-    run.commands.push_back(command);
-    link.Send(command);
-  }
-  run.p_IB_I = node.simulator().ground_truth().p_IB_I;
+  run.p_IB_I = bench::RunClosedLoop(request, "skate-bench-physics",
+                                    [&run](std::int64_t, const SensorFrame&, const OperatorCommand&,
+                                           const runtime::ControlLoop& loop) {
+                                      run.commands.push_back(loop.command());
+                                    })
+                   .p_IB_I;
   return run;
 }
 

@@ -11,10 +11,10 @@ namespace skate::plugins::ekf {
 namespace {
 constexpr int kP = 0, kV = 3, kTheta = 6, kBa = 9, kBg = 12;
 
-// P ← P − K Lᵀ for n×m K and L (the covariance update K H P with H P = Lᵀ), a column at a
-// time: each column of P less a combination of K's m columns, one vectorised pass (Eigen's
-// general products of these dynamic-size blocks cost more to set up than they compute). The
-// whole matrix, though K Lᵀ is symmetric: updating half and mirroring measured no faster at -O3.
+// P ← P − K Lᵀ for n×m K and L (the covariance update K H P with H P = Lᵀ): each column of P
+// less a combination of K's m columns, two columns a pass (Eigen's general products of these
+// dynamic-size blocks cost more to set up than they compute). The whole matrix, though K Lᵀ is
+// symmetric: updating half and mirroring measured no faster at -O3.
 template <int M>
 void SubtractOuter(const Eigen::Matrix<double, Eigen::Dynamic, M, 0, kMaxState, M>& K,
                    const Eigen::Matrix<double, Eigen::Dynamic, M, 0, kMaxState, M>& L,
@@ -133,7 +133,7 @@ void LegOdometryEkf::Predict(const Eigen::Vector3d& f_meas_B, const Eigen::Vecto
   // gliding foot): first to P's rows (F P), then to its columns ((F P) Fᵀ), each pass down
   // contiguous columns, with no transposed copy: the rows' pass takes one column at a time
   // (its first 15 entries are all F's rows read), the columns' pass whole columns.
-  for (int j = 0; j < n_; ++j) {  // F P: column by column, F's rows read the column's head
+  for (int j = 0; j < n_; ++j) {  // F P
     auto P_j = P_.col(j);
     const Eigen::Matrix<double, 15, 1> t = P_j.head<15>();
     P_j.segment<3>(kP) = t.segment<3>(kP) + dt * t.segment<3>(kV);
