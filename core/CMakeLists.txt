@@ -16,6 +16,7 @@ add_library(skate_core SHARED
   src/scenario_config.cc
   src/setup_check.cc
   src/robot_model.cc
+  src/robot_model_urdf.cc
   src/robot_setup.cc
   src/types.cc
   src/xml_document.cc
