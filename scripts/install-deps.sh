@@ -3,6 +3,21 @@
 # Idempotent: when every package is present it only checks (well under a second) and exits.
 set -euo pipefail
 
+# The replay page's JavaScript (three.js, uPlot, esbuild, puppeteer-core; docs/view.md) from npm,
+# exactly as web/package-lock.json pins it: npm ci when web/node_modules is missing or older than
+# the lockfile. puppeteer-core never downloads a browser (the tests drive Debian's chromium).
+install_web_deps() {
+  local web
+  web="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)/web"
+  if [[ -d "$web/node_modules" && ! "$web/package-lock.json" -nt "$web/node_modules" ]]; then
+    return 0
+  fi
+  command -v npm > /dev/null || { echo "install-deps: npm is missing (Node.js 18+)" >&2; return 1; }
+  echo "install-deps: npm ci in $web" >&2
+  (cd "$web" && PUPPETEER_SKIP_DOWNLOAD=1 npm ci --no-audit --no-fund --loglevel=error)
+  touch "$web/node_modules"
+}
+
 packages=(
   build-essential cmake ninja-build ccache pkg-config git
   libeigen3-dev libbullet-dev liburdfdom-dev liboctomap-dev liborocos-kdl-dev
@@ -10,6 +25,7 @@ packages=(
   libtinyxml2-dev libcli11-dev libgtest-dev libgmock-dev libbenchmark-dev libalglib-dev
   libxml2-utils gnuplot-nox clang-14 libclang-rt-14-dev clang-format openssl iproute2
   nlohmann-json3-dev jq
+  libcpp-httplib-dev
 )
 
 missing=()
@@ -20,6 +36,7 @@ done
 
 if [[ ${#missing[@]} -eq 0 ]]; then
   echo "install-deps: all ${#packages[@]} packages present" >&2
+  install_web_deps
   exit 0
 fi
 
@@ -37,4 +54,5 @@ if ! "${sudo_cmd[@]}" apt-get install -y -q --no-install-recommends "${missing[@
   "${sudo_cmd[@]}" apt-get update -q
   "${sudo_cmd[@]}" apt-get install -y -q --no-install-recommends "${missing[@]}"
 fi
+install_web_deps
 echo "install-deps: done" >&2

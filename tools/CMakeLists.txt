@@ -1,4 +1,5 @@
 find_package(CLI11 CONFIG REQUIRED)
+add_subdirectory(view)  # skate view's library and the bundled replay page
 
 # skate robot init's logic (tools/robot_init), a library of its own for its tests.
 add_library(skate_robot_init STATIC robot_init/robot_init.cc)
@@ -10,12 +11,12 @@ add_executable(skate skate/main.cc skate/check_command.cc skate/child_process.cc
   skate/regress_report.cc skate/security_command.cc
   teleop/teleop_command.cc teleop/teleop_link.cc teleop/script_source.cc
   teleop/keyboard_source.cc teleop/terminal_raw_mode.cc teleop/joystick_mapping.cc
-  teleop/joystick_source.cc teleop/status_line.cc)
+  teleop/joystick_source.cc teleop/status_line.cc skate/view_command.cc)
 # skate::transport for `skate teleop` (DDS), skate::evaluation for `skate run`'s figures,
 # skate::sim_physics for reading worlds (provenance, checks); never estimator, planner or
 # controller code.
 target_link_libraries(skate PRIVATE skate::runtime skate::evaluation skate::transport skate::hal
-                      skate::sim_physics skate_robot_init tinyxml2::tinyxml2 CLI11::CLI11)
+                      skate::sim_physics skate_robot_init skate_view tinyxml2::tinyxml2 CLI11::CLI11)
 skate_set_warnings(skate)
 install(TARGETS skate RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 

@@ -21,6 +21,7 @@ Command AddRunCommand(CLI::App* parent);
 Command AddRegressCommand(CLI::App* parent);
 Command AddSecurityCommand(CLI::App* parent);
 Command AddRobotCommand(CLI::App* parent);
+Command AddViewCommand(CLI::App* parent);  // view_command.cc
 
 // Checks FILE (robot config, scenario, world or HAL config) and everything it names, without
 // running; prints a summary (check_command.cc).

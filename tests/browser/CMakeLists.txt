@@ -1,0 +1,20 @@
+# skate view's replay page in a real browser (Debian's headless Chromium driven by
+# puppeteer-core from web/node_modules; docs/view.md). Label browser: scripts/test.sh runs it in
+# the gcc tree only. Each test runs a 9 s scenario in process (a few seconds), writes its replay
+# and checks it; about 15-25 s each.
+set(browser_reports ${PROJECT_BINARY_DIR}/report/browser)
+foreach(case "wheels_straight_short;wheels" "wheels_incline_10deg_short;ramp"
+             "static_walk_short;point-feet")
+  list(GET case 0 scenario)
+  list(GET case 1 expect)
+  add_test(NAME browser.replay.${scenario}
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/replay_test.sh ${PROJECT_BINARY_DIR}/bin
+                   ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/scenarios/${scenario}.xml
+                   ${expect} ${browser_reports}/${scenario})
+  set_tests_properties(browser.replay.${scenario} PROPERTIES LABELS browser TIMEOUT 180)
+endforeach()
+
+add_test(NAME cli.view_bad_report
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/bad_report.sh ${PROJECT_BINARY_DIR}/bin
+                 ${PROJECT_BINARY_DIR}/report/view_bad_report)
+set_tests_properties(cli.view_bad_report PROPERTIES LABELS unit TIMEOUT 60)

@@ -1,0 +1,213 @@
+// The replay page of a Skate run (skate view): a three.js scene of the robot, its skates and the
+// world, replayed from window.SKATE_DATA (data.js, written by skate view), and uPlot plots linked
+// to the timeline. One classic script (esbuild IIFE): it must run from file://, where Chromium
+// allows neither ES modules nor fetch().
+//
+// URL parameters: camera=fixed (a deterministic camera framing the whole run, no animation, the
+// torso drawn unlit in its key colour: what the browser tests measure), t=SECONDS (start time),
+// speed=X (playback speed), play=0 (start paused).
+
+import * as THREE from 'three';
+import {OrbitControls} from 'three/examples/jsm/controls/OrbitControls.js';
+import uPlot from 'uplot';
+import 'uplot/dist/uPlot.min.css';
+import {Frames} from './frames.js';
+import {buildWorld} from './world.js';
+import {buildRobot} from './robot.js';
+import {buildPlots} from './plots.js';
+
+THREE.Object3D.DEFAULT_UP.set(0, 0, 1);  // Skate's frames are z-up
+
+const kTorsoColour = 0xff6a00;  // the key colour the tests segment the torso by
+const kBackground = 0xdde4ea;
+
+function main() {
+  const data = window.SKATE_DATA;
+  const status = document.getElementById('status');
+  if (!data) {
+    status.textContent = 'data.js is missing or did not load: run skate view on the report again';
+    console.error('skate view: window.SKATE_DATA is not defined');
+    return;
+  }
+  const params = new URLSearchParams(window.location.search);
+  const fixed = params.get('camera') === 'fixed';
+  const frames = new Frames(data);
+
+  document.getElementById('title').textContent =
+      `${data.scenario} — ${data.robot} — ${data.pass ? 'pass' : 'FAIL'}`;
+  const failed = document.getElementById('failed');
+  failed.textContent = (data.failed || []).join('; ');
+
+  // ---- scene ----
+  const viewport = document.getElementById('scene');
+  const renderer = new THREE.WebGLRenderer({antialias: !fixed, preserveDrawingBuffer: true});
+  renderer.setPixelRatio(fixed ? 1 : window.devicePixelRatio);
+  renderer.setSize(viewport.clientWidth, viewport.clientHeight);
+  viewport.appendChild(renderer.domElement);
+  const scene = new THREE.Scene();
+  scene.background = new THREE.Color(kBackground);
+  scene.add(new THREE.HemisphereLight(0xffffff, 0x667788, 1.6));
+  const sun = new THREE.DirectionalLight(0xffffff, 1.8);
+  sun.position.set(3, -4, 8);
+  scene.add(sun);
+
+  const bounds = frames.torsoBounds();
+  const world = buildWorld(data.world, bounds);
+  scene.add(world);
+  const robot = buildRobot(data, {torsoColour: kTorsoColour, unlitTorso: fixed});
+  scene.add(robot.group);
+
+  const aspect = viewport.clientWidth / viewport.clientHeight;
+  const camera = new THREE.PerspectiveCamera(fixed ? 10 : 40, aspect, 0.05, 500);
+  const controls = new OrbitControls(camera, renderer.domElement);
+  if (fixed) {
+    // Frames the whole torso path from high above and to the side, with a long lens (little
+    // perspective: a shape's pixels move as its centre does): depends on the data only.
+    const centre = bounds.min.clone().add(bounds.max).multiplyScalar(0.5);
+    const halfWidth = 1.0 + 0.5 * Math.max(bounds.max.x - bounds.min.x,
+                                           (bounds.max.y - bounds.min.y) * aspect);
+    const halfAngle = Math.atan(Math.tan(THREE.MathUtils.degToRad(5)) * aspect);
+    const distance = halfWidth / Math.tan(halfAngle);
+    const direction = new THREE.Vector3(0, -0.6, 1).normalize();
+    camera.position.copy(centre).addScaledVector(direction, distance);
+    controls.target.copy(centre);
+    controls.enabled = false;
+  } else {
+    const p0 = frames.torsoPosition(0);
+    camera.position.set(p0.x - 1.2, p0.y - 2.2, p0.z + 1.0);
+    controls.target.copy(p0);
+  }
+  controls.update();
+
+  // ---- timeline ----
+  const slider = document.getElementById('time');
+  slider.min = frames.t0;
+  slider.max = frames.t1;
+  slider.step = 1 / data.rate_hz;
+  const timeLabel = document.getElementById('time_label');
+  const playButton = document.getElementById('play');
+  const speedSelect = document.getElementById('speed');
+  const followBox = document.getElementById('follow');
+  const forcesBox = document.getElementById('forces');
+  let time = Number(params.get('t') || frames.t0);
+  let playing = !fixed && params.get('play') !== '0';
+  if (params.get('speed')) speedSelect.value = params.get('speed');
+  followBox.checked = !fixed;
+
+  const plots = buildPlots(uPlot, data, frames, document.getElementById('plots'),
+                           (t) => setTime(t));
+  let lastTorso = null;
+
+  function draw() {
+    const k = frames.index(time);
+    robot.pose(frames, k, forcesBox.checked);
+    const torso = frames.torsoPosition(k);
+    if (followBox.checked && lastTorso) {
+      // The camera keeps its offset from the torso; orbiting still works around it.
+      const delta = torso.clone().sub(lastTorso);
+      camera.position.add(delta);
+      controls.target.add(delta);
+    }
+    lastTorso = torso;
+    controls.update();
+    renderer.render(scene, camera);
+    slider.value = time;
+    timeLabel.textContent = `t = ${frames.time(k).toFixed(2)} s`;
+    plots.setCursor(time);
+  }
+  function setTime(t) {
+    time = Math.min(frames.t1, Math.max(frames.t0, t));
+    draw();
+  }
+  slider.addEventListener('input', () => setTime(Number(slider.value)));
+  playButton.addEventListener('click', () => {
+    playing = !playing;
+    if (playing && time >= frames.t1) time = frames.t0;
+    playButton.textContent = playing ? 'pause' : 'play';
+  });
+  playButton.textContent = playing ? 'pause' : 'play';
+  forcesBox.addEventListener('change', draw);
+  controls.addEventListener('change', () => renderer.render(scene, camera));
+  window.addEventListener('resize', () => {
+    renderer.setSize(viewport.clientWidth, viewport.clientHeight);
+    camera.aspect = viewport.clientWidth / viewport.clientHeight;
+    camera.updateProjectionMatrix();
+    plots.resize();
+    draw();
+  });
+
+  let last = null;
+  function tick(now) {
+    if (playing && last !== null) {
+      time += ((now - last) / 1000) * Number(speedSelect.value);
+      if (time >= frames.t1) {
+        time = frames.t1;
+        playing = false;
+        playButton.textContent = 'play';
+      }
+      draw();
+    }
+    last = now;
+    requestAnimationFrame(tick);
+  }
+  setTime(time);
+  if (!fixed) requestAnimationFrame(tick);
+
+  // What the tests (and a curious user's console) read back.
+  window.skateView = {
+    setTime,
+    time: () => time,
+    // Pixel coordinates (CSS px from the canvas's top left) of a point in I.
+    project: (p) => {
+      const v = new THREE.Vector3(p[0], p[1], p[2]).project(camera);
+      const c = renderer.domElement;
+      return [(v.x + 1) / 2 * c.clientWidth, (1 - v.y) / 2 * c.clientHeight];
+    },
+    frameTime: () => frames.time(frames.index(time)),
+    // What the scene holds, for the tests: the skates' primitive kinds, the contact kinds of
+    // every frame (frames.js), and each world box with the pixels it covers when drawn alone
+    // in a key colour over the scene as it is (occlusion by the robot included).
+    facts: () => {
+      const skateKinds = [...new Set(data.legs.flatMap((l) => l.shapes.map((s) => s.kind)))];
+      const contactKinds = new Set();
+      for (let k = 0; k < frames.count; ++k) {
+        for (let leg = 0; leg < frames.numLegs; ++leg) contactKinds.add(frames.contact(k, leg).kind);
+      }
+      const boxes = world.children.filter((m) => m.name === 'box').map((box) => {
+        const original = box.material;
+        box.material = new THREE.MeshBasicMaterial({color: 0x00ff00});
+        renderer.render(scene, camera);
+        const gl = renderer.getContext();
+        const w = gl.drawingBufferWidth, h = gl.drawingBufferHeight;
+        const pixels = new Uint8Array(w * h * 4);
+        gl.readPixels(0, 0, w, h, gl.RGBA, gl.UNSIGNED_BYTE, pixels);
+        let visiblePixels = 0;
+        for (let o = 0; o < pixels.length; o += 4) {
+          if (pixels[o] < 10 && pixels[o + 1] > 245 && pixels[o + 2] < 10) ++visiblePixels;
+        }
+        box.material = original;
+        renderer.render(scene, camera);
+        return {centre: box.position.toArray(), visiblePixels};
+      });
+      return {skateKinds, contactKinds: [...contactKinds].sort(), boxes};
+    },
+    torsoColour: kTorsoColour,
+    background: kBackground,
+    canvas: renderer.domElement,
+    plots: plots.summary,
+    frameCount: frames.count,
+  };
+  status.textContent = '';
+  document.body.dataset.ready = '1';
+}
+
+window.addEventListener('DOMContentLoaded', () => {
+  try {
+    main();
+  } catch (e) {
+    console.error('skate view: ' + (e && e.stack ? e.stack : e));
+    const status = document.getElementById('status');
+    if (status) status.textContent = 'error: ' + e;
+  }
+});
+

@@ -1,0 +1,70 @@
+// The run's frames in window.SKATE_DATA: base64 little-endian Float32 arrays at data.rate_hz
+// (skate view's data.js), and the lookups the scene and the plots need.
+
+import * as THREE from 'three';
+
+export function decodeFloat32(base64) {
+  const bytes = Uint8Array.from(atob(base64), (c) => c.charCodeAt(0));
+  return new Float32Array(bytes.buffer);
+}
+
+export class Frames {
+  constructor(data) {
+    this.times = decodeFloat32(data.time);
+    this.count = this.times.length;
+    if (this.count === 0) throw new Error('the run has no frames');
+    this.t0 = this.times[0];
+    this.t1 = this.times[this.count - 1];
+    this.numBodies = data.bodies.length;
+    this.numLegs = data.legs.length;
+    this.bodyPoses = decodeFloat32(data.body_poses);
+    this.footPoses = decodeFloat32(data.foot_poses);
+    this.contacts = decodeFloat32(data.contacts);
+    const expect = (array, per, what) => {
+      if (array.length !== this.count * per) {
+        throw new Error(`data.js: ${what} has ${array.length} values, expected ${this.count * per}`);
+      }
+    };
+    expect(this.bodyPoses, 7 * this.numBodies, 'body_poses');
+    expect(this.footPoses, 7 * this.numLegs, 'foot_poses');
+    expect(this.contacts, 7 * this.numLegs, 'contacts');
+  }
+  // The frame nearest to time t (frames are evenly spaced from t0).
+  index(t) {
+    const k = Math.round((t - this.t0) / (this.t1 - this.t0 || 1) * (this.count - 1));
+    return Math.min(this.count - 1, Math.max(0, k));
+  }
+  time(k) { return this.times[k]; }
+  // Position and orientation of body b (0: the torso) in frame k.
+  bodyPose(k, b, position, quaternion) {
+    const o = (k * this.numBodies + b) * 7;
+    const a = this.bodyPoses;
+    position.set(a[o], a[o + 1], a[o + 2]);
+    quaternion.set(a[o + 3], a[o + 4], a[o + 5], a[o + 6]);
+  }
+  footPose(k, leg, position, quaternion) {
+    const o = (k * this.numLegs + leg) * 7;
+    const a = this.footPoses;
+    position.set(a[o], a[o + 1], a[o + 2]);
+    quaternion.set(a[o + 3], a[o + 4], a[o + 5], a[o + 6]);
+  }
+  // {point, force, kind}: kind 0 no contact, 1 wheel or blade, 2 claw, 3 foot.
+  contact(k, leg) {
+    const o = (k * this.numLegs + leg) * 7;
+    const a = this.contacts;
+    return {
+      point: new THREE.Vector3(a[o], a[o + 1], a[o + 2]),
+      force: new THREE.Vector3(a[o + 3], a[o + 4], a[o + 5]),
+      kind: a[o + 6],
+    };
+  }
+  torsoPosition(k) {
+    const o = k * this.numBodies * 7;
+    return new THREE.Vector3(this.bodyPoses[o], this.bodyPoses[o + 1], this.bodyPoses[o + 2]);
+  }
+  torsoBounds() {
+    const box = new THREE.Box3();
+    for (let k = 0; k < this.count; ++k) box.expandByPoint(this.torsoPosition(k));
+    return box;
+  }
+}

@@ -1,0 +1,94 @@
+// The robot: every URDF link's shapes (boxes, cylinders, spheres) on its body, every leg's skate
+// primitives on its foot (mount) frame, and the contact forces as arrows.
+
+import * as THREE from 'three';
+
+const kLinkColour = 0x8a939c;
+const kSkateColours = {wheel: 0x1f4e8c, blade: 0x6fa8dc, claw: 0xc0392b, sphere: 0x2e7d32,
+                       mount: 0x444444};
+// Arrow colours by contact kind (frames.js): wheel or blade, claw, point foot.
+const kForceColours = {1: 0x1565c0, 2: 0xd32f2f, 3: 0x2e7d32};
+const kNewtonsPerMetre = 400;  // arrow length scale
+
+function placed(mesh, p, q) {
+  mesh.position.set(p[0], p[1], p[2]);
+  mesh.quaternion.set(q[0], q[1], q[2], q[3]);
+  return mesh;
+}
+
+function linkMesh(shape, material) {
+  let geometry;
+  const s = shape.size;
+  if (shape.kind === 'box') {
+    geometry = new THREE.BoxGeometry(s[0], s[1], s[2]);
+  } else if (shape.kind === 'cylinder') {
+    geometry = new THREE.CylinderGeometry(s[0], s[0], s[1], 24);
+    geometry.rotateX(Math.PI / 2);  // URDF cylinders lie along z, three.js's along y
+  } else {
+    geometry = new THREE.SphereGeometry(s[0], 20, 12);
+  }
+  return placed(new THREE.Mesh(geometry, material), shape.p, shape.q);
+}
+
+function skateMesh(shape) {
+  const material = new THREE.MeshStandardMaterial({color: kSkateColours[shape.kind] || 0x444444});
+  let geometry;
+  if (shape.kind === 'wheel') {
+    geometry = new THREE.CylinderGeometry(shape.radius, shape.radius, shape.width || 0.02, 24);
+  } else if (shape.kind === 'blade') {
+    // An arc of radius r in P's x-z plane: drawn as its lowest stretch, a thin bar.
+    geometry = new THREE.BoxGeometry(shape.length, shape.width || 0.005, 0.02);
+    geometry.translate(0, 0, -shape.radius + 0.01);
+  } else if (shape.kind === 'mount') {
+    geometry = new THREE.BoxGeometry(0.03, 0.03, 0.01);
+  } else {
+    geometry = new THREE.SphereGeometry(Math.max(shape.radius, 0.005), 16, 10);
+  }
+  return placed(new THREE.Mesh(geometry, material), shape.p, shape.q);
+}
+
+export function buildRobot(data, options) {
+  const group = new THREE.Group();
+  const bodies = data.bodies.map(() => {
+    const g = new THREE.Group();
+    group.add(g);
+    return g;
+  });
+  const linkMaterial = new THREE.MeshStandardMaterial({color: kLinkColour});
+  const torsoMaterial = options.unlitTorso ?
+      new THREE.MeshBasicMaterial({color: options.torsoColour}) :
+      new THREE.MeshStandardMaterial({color: options.torsoColour});
+  for (const shape of data.shapes) {
+    bodies[shape.body].add(linkMesh(shape, shape.body === 0 ? torsoMaterial : linkMaterial));
+  }
+  const feet = data.legs.map((leg) => {
+    const g = new THREE.Group();
+    for (const shape of leg.shapes) g.add(skateMesh(shape));
+    group.add(g);
+    return g;
+  });
+  const arrows = data.legs.map(() => {
+    const a = new THREE.ArrowHelper(new THREE.Vector3(0, 0, 1), new THREE.Vector3(), 0.1,
+                                    0x000000, 0.05, 0.03);
+    a.visible = false;
+    group.add(a);
+    return a;
+  });
+  const direction = new THREE.Vector3();
+  function pose(frames, k, showForces) {
+    bodies.forEach((g, b) => frames.bodyPose(k, b, g.position, g.quaternion));
+    feet.forEach((g, leg) => frames.footPose(k, leg, g.position, g.quaternion));
+    arrows.forEach((arrow, leg) => {
+      const c = frames.contact(k, leg);
+      const magnitude = c.force.length();
+      arrow.visible = showForces && c.kind > 0 && magnitude > 1.0;
+      if (!arrow.visible) return;
+      direction.copy(c.force).divideScalar(magnitude);
+      arrow.position.copy(c.point);
+      arrow.setDirection(direction);
+      arrow.setLength(magnitude / kNewtonsPerMetre, 0.04, 0.025);
+      arrow.setColor(kForceColours[c.kind] || 0x000000);
+    });
+  }
+  return {group, pose};
+}

@@ -1,0 +1,248 @@
+// The browser test of a replay page (skate view): opens REPLAY/index.html from file:// in
+// Debian's headless Chromium (puppeteer-core; it never downloads a browser) and checks:
+//   - no console error and no uncaught exception;
+//   - the canvas shows the robot: torso-coloured pixels around the torso's projected position;
+//   - with the fixed camera, moving the timeline from t = 2 s to t = 8 s moves the torso's pixel
+//     centroid by the ground truth's displacement (read here from ground_truth.csv, not from the
+//     page's data) projected through the page's camera, within 5 px;
+//   - every plot has data;
+//   - per kind of run (--expect): wheels (wheel contacts), ramp (the world's boxes drawn),
+//     point-feet (the skates are spheres, foot contacts);
+// and keeps a screenshot. Exit 0 pass, 1 a check failed (each failure printed), 2 bad use.
+//
+// node replay_test.js REPLAY_DIR GROUND_TRUTH_CSV --expect wheels|ramp|point-feet
+//      [--screenshot OUT.png] [--chromium /usr/bin/chromium]
+
+'use strict';
+const fs = require('fs');
+const path = require('path');
+const puppeteer = require('puppeteer-core');
+
+const kTolerancePx = 5;
+const kTimeoutMs = 60000;
+
+function parseArgs(argv) {
+  const args = {expect: null, screenshot: null, chromium: '/usr/bin/chromium', positional: []};
+  for (let i = 0; i < argv.length; ++i) {
+    if (argv[i] === '--expect') args.expect = argv[++i];
+    else if (argv[i] === '--screenshot') args.screenshot = argv[++i];
+    else if (argv[i] === '--chromium') args.chromium = argv[++i];
+    else args.positional.push(argv[i]);
+  }
+  if (args.positional.length !== 2 || !['wheels', 'ramp', 'point-feet'].includes(args.expect)) {
+    console.error('usage: node replay_test.js REPLAY_DIR GROUND_TRUTH_CSV ' +
+                  '--expect wheels|ramp|point-feet [--screenshot OUT.png]');
+    process.exit(2);
+  }
+  return args;
+}
+
+// The torso position p_IB_I of the ground-truth row nearest to each time.
+function groundTruthAt(file, times) {
+  const lines = fs.readFileSync(file, 'utf8').split('\n');
+  const header = lines[0].split(',');
+  const col = (name) => {
+    const c = header.indexOf(name);
+    if (c < 0) throw new Error(`${file}: no column ${name}`);
+    return c;
+  };
+  const ct = col('time');
+  const cp = ['p_IB_I_x', 'p_IB_I_y', 'p_IB_I_z'].map(col);
+  const cq = ['q_IB_w', 'q_IB_x', 'q_IB_y', 'q_IB_z'].map(col);
+  const best = times.map(() => ({dt: Infinity, p: null}));
+  for (let i = 1; i < lines.length; ++i) {
+    if (!lines[i]) continue;
+    const f = lines[i].split(',');
+    const t = Number(f[ct]);
+    times.forEach((want, k) => {
+      const dt = Math.abs(t - want);
+      if (dt < best[k].dt) {
+        best[k] = {dt, p: cp.map((c) => Number(f[c])), q: cq.map((c) => Number(f[c]))};
+      }
+    });
+  }
+  best.forEach((b, k) => {
+    if (b.dt > 0.01) throw new Error(`${file}: no row within 10 ms of t = ${times[k]} s`);
+  });
+  return best;
+}
+
+// p + R(q) c: a point c fixed in the torso (B) in I, for the pose (p, q = [w, x, y, z]).
+function pointOnTorso(pose, c) {
+  const [w, x, y, z] = pose.q;
+  const n = Math.hypot(w, x, y, z);
+  const [qw, qx, qy, qz] = [w / n, x / n, y / n, z / n];
+  // v' = v + 2 q_v x (q_v x v + w v)
+  const cross = (a, b) => [a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2],
+                           a[0] * b[1] - a[1] * b[0]];
+  const qv = [qx, qy, qz];
+  const t = cross(qv, c).map((v, i) => v + qw * c[i]);
+  const u = cross(qv, t);
+  return [0, 1, 2].map((i) => pose.p[i] + c[i] + 2 * u[i]);
+}
+
+// In the page: the pixels of the torso's key colour in the WebGL canvas after moving the
+// timeline slider to t (as a user drags it): their count, centroid and bounding box.
+async function torsoPixelsAt(page, t) {
+  return page.evaluate((time) => {
+    const slider = document.getElementById('time');
+    slider.value = String(time);
+    slider.dispatchEvent(new Event('input'));
+    const view = window.skateView;
+    const source = view.canvas;
+    const canvas = document.createElement('canvas');
+    canvas.width = source.width;
+    canvas.height = source.height;
+    const context = canvas.getContext('2d');
+    context.drawImage(source, 0, 0);
+    const pixels = context.getImageData(0, 0, canvas.width, canvas.height).data;
+    const key = [(view.torsoColour >> 16) & 255, (view.torsoColour >> 8) & 255,
+                 view.torsoColour & 255];
+    const background = [(view.background >> 16) & 255, (view.background >> 8) & 255,
+                        view.background & 255];
+    let n = 0, sx = 0, sy = 0, minX = Infinity, minY = Infinity, maxX = -1, maxY = -1;
+    let nonBackground = 0;
+    for (let y = 0; y < canvas.height; ++y) {
+      for (let x = 0; x < canvas.width; ++x) {
+        const o = (y * canvas.width + x) * 4;
+        const d = Math.abs(pixels[o] - key[0]) + Math.abs(pixels[o + 1] - key[1]) +
+                  Math.abs(pixels[o + 2] - key[2]);
+        const b = Math.abs(pixels[o] - background[0]) + Math.abs(pixels[o + 1] - background[1]) +
+                  Math.abs(pixels[o + 2] - background[2]);
+        if (b > 12) ++nonBackground;
+        if (d > 12) continue;
+        ++n; sx += x; sy += y;
+        minX = Math.min(minX, x); maxX = Math.max(maxX, x);
+        minY = Math.min(minY, y); maxY = Math.max(maxY, y);
+      }
+    }
+    return {count: n, centroid: [sx / n, sy / n], box: [minX, minY, maxX, maxY], nonBackground,
+            frameTime: view.frameTime(), width: canvas.width, height: canvas.height};
+  }, t);
+}
+
+async function main() {
+  const args = parseArgs(process.argv.slice(2));
+  const [replayDir, groundTruthFile] = args.positional;
+  const index = path.resolve(replayDir, 'index.html');
+  if (!fs.existsSync(index)) throw new Error(`${index}: missing (run skate view first)`);
+  const failures = [];
+  const check = (ok, what) => {
+    console.log(`${ok ? 'ok  ' : 'FAIL'} ${what}`);
+    if (!ok) failures.push(what);
+  };
+
+  const browser = await puppeteer.launch({
+    executablePath: args.chromium,
+    headless: true,
+    args: ['--no-sandbox', '--disable-gpu-sandbox', '--use-angle=swiftshader',
+           '--enable-unsafe-swiftshader', '--allow-file-access-from-files'],
+    timeout: kTimeoutMs,
+  });
+  try {
+    const page = await browser.newPage();
+    const errors = [];
+    page.on('console', (m) => { if (m.type() === 'error') errors.push(m.text()); });
+    page.on('pageerror', (e) => errors.push(String(e)));
+    await page.setViewport({width: 1200, height: 1000, deviceScaleFactor: 1});
+    await page.goto(`file://${index}?camera=fixed&t=2`, {waitUntil: 'load', timeout: kTimeoutMs});
+    await page.waitForFunction(() => document.body.dataset.ready === '1' || !!document
+        .getElementById('status').textContent.startsWith('error'), {timeout: kTimeoutMs});
+    const ready = await page.evaluate(() => document.body.dataset.ready === '1');
+    check(ready, 'the page set itself up');
+    if (!ready) {
+      console.log('status: ' + await page.evaluate(
+          () => document.getElementById('status').textContent));
+      return failures.concat(errors);
+    }
+
+    // The robot on the canvas where its torso is.
+    const at2 = await torsoPixelsAt(page, 2.0);
+    const at8 = await torsoPixelsAt(page, 8.0);
+    // The ground truth's torso pose moves the centre of the torso's drawn shapes (the URDF's
+    // torso box sits above the base frame's origin); that point is projected.
+    const [g2, g8] = groundTruthAt(groundTruthFile, [at2.frameTime, at8.frameTime]);
+    const centre = await page.evaluate(() => {
+      const shapes = window.SKATE_DATA.shapes.filter((s) => s.body === 0);
+      return [0, 1, 2].map((i) => shapes.reduce((sum, s) => sum + s.p[i], 0) /
+                                  Math.max(1, shapes.length));
+    });
+    const [p2, p8] = [pointOnTorso(g2, centre), pointOnTorso(g8, centre)];
+    const [q2, q8] = await page.evaluate((a, b) => [window.skateView.project(a),
+                                                    window.skateView.project(b)], p2, p8);
+    for (const [label, pixels, q] of [['t = 2 s', at2, q2], ['t = 8 s', at8, q8]]) {
+      check(pixels.count >= 100,
+            `${label}: ${pixels.count} torso-coloured pixels on the canvas (at least 100)`);
+      const [x0, y0, x1, y1] = pixels.box;
+      const inside = q[0] >= x0 - 10 && q[0] <= x1 + 10 && q[1] >= y0 - 10 && q[1] <= y1 + 10;
+      check(inside, `${label}: the torso's projected position (${q[0].toFixed(1)}, ` +
+                    `${q[1].toFixed(1)}) px lies on its pixels, box [${pixels.box}]`);
+      check(pixels.nonBackground > 0.2 * pixels.width * pixels.height,
+            `${label}: the world is drawn (${pixels.nonBackground} non-background pixels)`);
+    }
+    const expected = [q8[0] - q2[0], q8[1] - q2[1]];
+    const measured = [at8.centroid[0] - at2.centroid[0], at8.centroid[1] - at2.centroid[1]];
+    const error = Math.hypot(measured[0] - expected[0], measured[1] - expected[1]);
+    console.log(`torso moved ${(Math.hypot(p8[0] - p2[0], p8[1] - p2[1])).toFixed(3)} m ` +
+                `(ground truth, t = ${at2.frameTime.toFixed(3)} -> ${at8.frameTime.toFixed(3)} s)`);
+    check(Math.hypot(expected[0], expected[1]) > 2 * kTolerancePx,
+          `the ground truth's displacement projects to ${expected.map((v) => v.toFixed(1))} px ` +
+          `(more than ${2 * kTolerancePx} px: the check below can fail)`);
+    check(error <= kTolerancePx,
+          `the torso's pixel centroid moved ${measured.map((v) => v.toFixed(1))} px, the ground ` +
+          `truth projected ${expected.map((v) => v.toFixed(1))} px: ${error.toFixed(2)} px apart ` +
+          `(at most ${kTolerancePx})`);
+
+    // Plots.
+    const plots = await page.evaluate(() => ({
+      summary: window.skateView.plots,
+      drawn: document.querySelectorAll('#plots .uplot').length,
+    }));
+    check(plots.summary.length >= 6 && plots.drawn === plots.summary.length,
+          `${plots.drawn} plots drawn of ${plots.summary.length} (at least 6)`);
+    for (const p of plots.summary) {
+      const empty = p.series.filter((s) => s.finite < 10).map((s) => s.label);
+      check(empty.length === 0, `plot "${p.title}": every series has data` +
+                                (empty.length ? ` (empty: ${empty.join(', ')})` : ''));
+    }
+
+    // What this kind of run must show.
+    const facts = await page.evaluate(() => window.skateView.facts());
+    if (args.expect === 'wheels') {
+      check(facts.skateKinds.includes('wheel'), `the skates have wheels (${facts.skateKinds})`);
+      check(facts.contactKinds.includes(1), `wheel contact forces drawn (${facts.contactKinds})`);
+    } else if (args.expect === 'ramp') {
+      check(facts.boxes.length >= 1, `the world's ${facts.boxes.length} boxes (ramp) drawn`);
+      for (const b of facts.boxes) {
+        check(b.visiblePixels > 500, `box at (${b.centre.map((v) => v.toFixed(2))}) covers ` +
+                                     `${b.visiblePixels} px of the canvas`);
+      }
+    } else {
+      check(facts.skateKinds.length > 0 && facts.skateKinds.every((k) => k === 'sphere'),
+            `point feet: the skates are spheres (${facts.skateKinds})`);
+      check(facts.contactKinds.includes(3), `foot contact forces drawn (${facts.contactKinds})`);
+    }
+    check(errors.length === 0, `no console error${errors.length ? ': ' + errors.join(' | ') : ''}`);
+    if (args.screenshot) {
+      await page.screenshot({path: args.screenshot, fullPage: true});
+      console.log(`screenshot ${args.screenshot}`);
+    }
+  } finally {
+    await browser.close();
+  }
+  return failures;
+}
+
+const watchdog = setTimeout(() => {
+  console.error('FAIL the test did not finish in 150 s');
+  process.exit(1);
+}, 150000);
+main().then((failures) => {
+  clearTimeout(watchdog);
+  console.log(failures.length ? `${failures.length} check(s) failed` : 'all checks passed');
+  process.exit(failures.length ? 1 : 0);
+}).catch((e) => {
+  clearTimeout(watchdog);
+  console.error('FAIL ' + (e && e.stack ? e.stack : e));
+  process.exit(1);
+});
