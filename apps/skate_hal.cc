@@ -49,8 +49,9 @@ int main(int argc, char** argv) {
         runtime::ToLoopOptions(cli, config.control_hz, std::llround(seconds * config.control_hz));
     loop.stale_periods = setup->safety.command_timeout_periods;
     loop.hold_steps = std::llround(hold * config.control_hz);
-    const auto participant = runtime::MakeParticipant(
-        config, {runtime::ProcessRole::kHal, cli.domain, cli.security, runtime::PeerLease(cli)});
+    const auto participant =
+        runtime::MakeParticipant(config, {runtime::ProcessRole::kHal, cli.domain, cli.security,
+                                          runtime::PeerLease(cli), cli.insecure});
     runtime::DdsControllerLink link(
         *participant, runtime::LockstepTimeouts(loop.match_timeout, loop.step_timeout));
     runtime::RobotLoop loop_driver(loop);

@@ -14,6 +14,7 @@
 #include "skate/runtime/cli.h"
 #include "skate/runtime/controller_process.h"
 #include "skate/runtime/dds_links.h"
+#include "skate/runtime/ros2_state_publisher.h"
 #include "skate/setup_check.h"
 
 int main(int argc, char** argv) {
@@ -46,7 +47,10 @@ int main(int argc, char** argv) {
   app.add_option("--deadman", limits.deadman,
                  "Seconds of robot time without an operator command before stopping")
       ->check(CLI::Range(0.05, 10.0));
-  bool own_clock = false;
+  bool own_clock = false, no_ros2 = false;
+  app.add_flag("--no-ros2", no_ros2,
+               "Publish no ROS 2 state (rt/odom, rt/joint_states, rt/tf, rt/imu; also <ros2 "
+               "publish=\"false\"> in the robot config)");
   app.add_flag("--own-clock", own_clock,
                "Real time: tick on the host's own timer with the newest sensors (default: on each "
                "sensor sample's arrival, the robot being the clock)");
@@ -59,8 +63,9 @@ int main(int argc, char** argv) {
     PluginLoader loader;
     ConfiguredRobot robot = ConfigureRobot(config, loader, RobotParts::kAll);
     RequirePhysicalSetup(robot);  // what `skate check` refuses never runs
-    const auto participant = runtime::MakeParticipant(
-        config, {runtime::ProcessRole::kHost, cli.domain, cli.security, runtime::PeerLease(cli)});
+    const auto participant =
+        runtime::MakeParticipant(config, {runtime::ProcessRole::kHost, cli.domain, cli.security,
+                                          runtime::PeerLease(cli), cli.insecure});
     const double seconds = duration > 0 ? duration : (scenario ? scenario->duration : 0.0);
     runtime::ControllerSetup setup;
     setup.loop = runtime::ToLoopOptions(
@@ -79,18 +84,22 @@ int main(int argc, char** argv) {
     if (scenario) {
       op = std::make_unique<runtime::ScriptedOperator>(*scenario, config.control_hz);
     } else {
-      op = std::make_unique<runtime::DdsOperatorInput>(*participant, limits);
+      op = std::make_unique<runtime::DdsOperatorInput>(*participant, limits, config.teleop);
     }
+    std::optional<runtime::Ros2StatePublisher> ros2;
+    if (config.ros2.publish && !no_ros2) ros2.emplace(*participant, *robot.model, config);
     setup.robot = &robot;
     setup.link = &link;
     setup.operator_source = op.get();
     setup.status = &status;
+    setup.state_tap = ros2 ? &*ros2 : nullptr;
     setup.report = cli.report;
     setup.damping = damping;
     setup.progress = !cli.quiet;
     if (!cli.quiet) {
-      std::fprintf(stderr, "skate-host: %s, domain %d, %s, %s\n", config.name.c_str(),
-                   participant->domain(), runtime::ToString(setup.loop.schedule), op->name());
+      std::fprintf(stderr, "skate-host: %s, domain %d, %s, %s%s\n", config.name.c_str(),
+                   participant->domain(), runtime::ToString(setup.loop.schedule), op->name(),
+                   ros2 ? ", ROS 2 state on rt/odom rt/joint_states rt/tf rt/imu" : "");
     }
     return runtime::RunController(setup).exit_code;
   });

@@ -13,7 +13,8 @@ find_package(OpenSSL REQUIRED)
 
 set(SKATE_IDL_FILES
   ${CMAKE_CURRENT_SOURCE_DIR}/skate_msgs.idl
-  ${CMAKE_CURRENT_SOURCE_DIR}/twist.idl)
+  ${CMAKE_CURRENT_SOURCE_DIR}/twist.idl
+  ${CMAKE_CURRENT_SOURCE_DIR}/ros2_msgs.idl)
 
 set(SKATE_IDL_OUT ${CMAKE_CURRENT_BINARY_DIR}/generated)
 set(SKATE_IDL_SOURCES)

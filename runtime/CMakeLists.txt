@@ -18,6 +18,7 @@ add_library(skate_runtime SHARED
   src/host_log.cc
   src/loop_driver.cc
   src/operator_filter.cc
+  src/mode_arbiter.cc
   src/stop_signal.cc)
 add_library(skate::runtime ALIAS skate_runtime)
 set_target_properties(skate_runtime PROPERTIES OUTPUT_NAME skate_runtime VERSION ${PROJECT_VERSION})
@@ -27,7 +28,7 @@ target_link_libraries(skate_runtime PUBLIC skate::core skate::evaluation CLI11::
 skate_set_warnings(skate_runtime)
 install(TARGETS skate_runtime LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
 
-add_library(skate_runtime_dds STATIC dds/src/dds_links.cc)
+add_library(skate_runtime_dds STATIC dds/src/dds_links.cc dds/src/ros2_state_publisher.cc)
 add_library(skate::runtime_dds ALIAS skate_runtime_dds)
 target_include_directories(skate_runtime_dds PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/dds/include>)
 target_link_libraries(skate_runtime_dds PUBLIC skate::runtime skate::transport)

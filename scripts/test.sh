@@ -34,7 +34,9 @@ phase install "$top/scripts/install-deps.sh" || { printf '%s\n' "${phases[@]}"; 
 phase build "$top/scripts/build.sh" || { printf '%s\n' "${phases[@]}"; exit 1; }
 
 cd "$build_dir" || exit 1
-for label in unit integration regression; do
+# cluster (a real single-node Slurm) and browser (a real headless Chromium) run here only, never
+# in the sanitizer tree below.
+for label in unit integration regression cluster browser; do
   count=$(ctest -N -L "^${label}\$" | sed -n 's/^Total Tests: //p')
   if [[ "${count:-0}" -eq 0 ]]; then
     phases+=("$(printf '%-24s %5s   no tests with this label yet' "test:$label" "-")")
@@ -60,7 +62,7 @@ sanitize_tests() {
   # The tests that time the lease itself (a killed peer reported within it) keep it.
   SKATE_DDS_PROFILES=$profiles ctest --test-dir "$sanitize_dir" -L '^integration$' \
     --output-on-failure --timeout 900 \
-    -E '^(DdsLockstep\.Kill|HalPath\.(RealTimeRun|KillingTheHostInRealTime|RestartedHost)|teleop\.(script_drives_robot|ros2_publisher_drives_host|netns|security)$|LoopPacing\.)' ||
+    -E '^(DdsLockstep\.Kill|HalPath\.(RealTimeRun|KillingTheHostInRealTime|RestartedHost)|teleop\.(script_drives_robot|ros2_publisher_drives_host|ros2_twist_only|ros2_state_topics|lan_insecure|netns|security)$|LoopPacing\.)' ||
     rc=1
   ctest --test-dir "$sanitize_dir" -L '^integration$' -R '^DdsLockstep\.Kill' --output-on-failure \
     --timeout 900 || rc=1

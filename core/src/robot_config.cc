@@ -97,6 +97,58 @@ struct IntSpecField {
   int min, max;
 };
 
+bool ReadBool(const std::string& file, const tinyxml2::XMLElement& e, const char* attribute,
+              bool default_value) {
+  const char* v = e.Attribute(attribute);
+  if (v == nullptr) return default_value;
+  const std::string text = v;
+  if (text == "true") return true;
+  if (text == "false") return false;
+  xml::Fail(
+      file, e,
+      std::string("attribute '") + attribute + "': expected true or false, got \"" + text + "\"");
+}
+
+void ReadTeleop(const std::string& file, const tinyxml2::XMLElement& e, TeleopSpec* t) {
+  xml::CheckAttributes(
+      file, e,
+      {"mode", "auto_start_speed", "auto_stop_speed", "auto_turn_yaw_rate", "auto_idle_time"});
+  xml::CheckChildren(file, e, {});
+  const std::string mode = xml::OptionalString(e, "mode", "auto");
+  if (mode != "auto" && mode != "explicit") {
+    xml::Fail(file, e, "attribute 'mode': expected \"auto\" or \"explicit\", got \"" + mode + "\"");
+  }
+  t->auto_mode = mode == "auto";
+  t->auto_start_speed =
+      xml::OptionalDouble(file, e, "auto_start_speed", t->auto_start_speed, 0.001, 2.0);
+  t->auto_stop_speed =
+      xml::OptionalDouble(file, e, "auto_stop_speed", t->auto_stop_speed, 0.0, 2.0);
+  t->auto_turn_yaw_rate =
+      xml::OptionalDouble(file, e, "auto_turn_yaw_rate", t->auto_turn_yaw_rate, 0.001, 5.0);
+  t->auto_idle_time = xml::OptionalDouble(file, e, "auto_idle_time", t->auto_idle_time, 0.0, 60.0);
+  if (t->auto_stop_speed >= t->auto_start_speed) {
+    xml::Fail(file, e,
+              "expected auto_stop_speed below auto_start_speed (the hysteresis that keeps the "
+              "mode from chattering)");
+  }
+  t->line = e.GetLineNum();
+}
+
+void ReadRos2(const std::string& file, const tinyxml2::XMLElement& e, Ros2Spec* r) {
+  xml::CheckAttributes(file, e,
+                       {"publish", "odom_hz", "joint_states_hz", "tf_hz", "imu_hz", "odom_frame"});
+  xml::CheckChildren(file, e, {});
+  r->publish = ReadBool(file, e, "publish", r->publish);
+  r->odom_hz = xml::OptionalDouble(file, e, "odom_hz", r->odom_hz, 1.0, 1000.0);
+  r->joint_states_hz =
+      xml::OptionalDouble(file, e, "joint_states_hz", r->joint_states_hz, 1.0, 1000.0);
+  r->tf_hz = xml::OptionalDouble(file, e, "tf_hz", r->tf_hz, 1.0, 1000.0);
+  r->imu_hz = xml::OptionalDouble(file, e, "imu_hz", r->imu_hz, 1.0, 1000.0);
+  r->odom_frame = xml::OptionalString(e, "odom_frame", r->odom_frame);
+  if (r->odom_frame.empty()) xml::Fail(file, e, "attribute 'odom_frame': expected a frame name");
+  r->line = e.GetLineNum();
+}
+
 void ReadSpec(const std::string& file, const tinyxml2::XMLElement& e,
               std::initializer_list<SpecField> fields,
               std::initializer_list<IntSpecField> ints = {}) {
@@ -187,7 +239,7 @@ RobotConfig LoadRobotConfig(const std::string& path) {
   xml::CheckAttributes(file, root, {"name", "format"});
   xml::CheckChildren(file, root,
                      {"urdf", "legs", "rates", "dds", "sensors", "actuators", "setup_check",
-                      "skate", "estimator", "planner", "controller"});
+                      "teleop", "ros2", "skate", "estimator", "planner", "controller"});
   config.name = xml::RequiredString(file, root, "name");
   const std::string format = xml::RequiredString(file, root, "format");
   if (format != "1")
@@ -238,7 +290,7 @@ RobotConfig LoadRobotConfig(const std::string& path) {
   }
 
   if (const tinyxml2::XMLElement* dds = xml::Child(file, root, "dds", false)) {
-    xml::CheckAttributes(file, *dds, {"domain", "profile"});
+    xml::CheckAttributes(file, *dds, {"domain", "profile", "insecure"});
     xml::CheckChildren(file, *dds, {});
     config.dds_domain = static_cast<int>(xml::OptionalDouble(file, *dds, "domain", 0, 0, 232));
     if (const char* d = dds->Attribute("domain"); d != nullptr && !internal::ParseInteger(d)) {
@@ -252,6 +304,13 @@ RobotConfig LoadRobotConfig(const std::string& path) {
                 "attribute 'profile': expected \"loopback\" or \"lan\", got \"" +
                     config.dds_profile + "\"");
     }
+    config.dds_insecure = ReadBool(file, *dds, "insecure", false);
+  }
+  if (const tinyxml2::XMLElement* teleop = xml::Child(file, root, "teleop", false)) {
+    ReadTeleop(file, *teleop, &config.teleop);
+  }
+  if (const tinyxml2::XMLElement* ros2 = xml::Child(file, root, "ros2", false)) {
+    ReadRos2(file, *ros2, &config.ros2);
   }
 
   if (const tinyxml2::XMLElement* sensors = xml::Child(file, root, "sensors", false)) {

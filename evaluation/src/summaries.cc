@@ -50,6 +50,8 @@ namespace {
   X(operator_rejected)                \
   X(operator_accepted)                \
   X(operator_deadman_stops)           \
+  X(operator_mode_rejected)           \
+  X(operator_mode_changes)            \
   X(operator_first_command_time)      \
   X(operator_first_command_wall_time) \
   X(end)                              \

@@ -40,6 +40,9 @@ void AddLoopOptions(CLI::App* app, LoopCli* o, const char* peer, const char* ide
   app->add_option("--security", o->security,
                   std::string("DDS-Security directory from `skate security init` (identity ") +
                       identity + "); default $SKATE_DDS_SECURITY, unset: off");
+  app->add_flag("--insecure", o->insecure,
+                "Allow a non-loopback DDS profile without DDS-Security (skate-host and skate-hal "
+                "refuse it otherwise): anyone on the network may then command the robot");
   app->add_flag("-q,--quiet", o->quiet, "No progress on stderr");
 }
 

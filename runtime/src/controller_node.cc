@@ -66,11 +66,12 @@ void FillRecord(const SensorFrame& s, const ControlLoop& loop, const OperatorCom
 
 ControllerNode::ControllerNode(ControlLoop* loop, OperatorSource* op, HostLog* log,
                                StatusSink* status, LoopTiming* timing,
-                               const ControllerNodeOptions& options)
+                               const ControllerNodeOptions& options, StateTap* tap)
     : loop_(*loop),
       operator_(*op),
       log_(log),
       status_(status),
+      tap_(tap),
       timing_(*timing),
       options_(options) {}
 
@@ -96,7 +97,10 @@ bool ControllerNode::Step(const StepInfo& /*step*/, const SensorFrame* sensors, 
     FillRecord(s, loop_, op, compute, &record_);
     log_->Push(record_);
   }
-  if (status_ != nullptr && s.step % options_.status_every == 0) status_->Publish(loop_, timing_);
+  if (tap_ != nullptr) tap_->Observe(s, loop_);
+  if (status_ != nullptr && s.step % options_.status_every == 0) {
+    status_->Publish(loop_, timing_, op, operator_);
+  }
   if (options_.progress && s.step % static_cast<std::int64_t>(options_.control_hz) == 0) {
     const RobotState& e = loop_.state();
     std::fprintf(stderr,

@@ -21,7 +21,7 @@ ControllerOutcome RunController(const ControllerSetup& setup) {
   node_options.control_hz = robot.config.control_hz;
   node_options.progress = setup.progress;
   ControllerNode node(&loop, setup.operator_source, log.get(), setup.status,
-                      driver.mutable_timing(), node_options);
+                      driver.mutable_timing(), node_options, setup.state_tap);
   ControllerOutcome outcome;
   const auto wall_start = std::chrono::steady_clock::now();
   outcome.result = driver.Run(*setup.link, node);

@@ -5,8 +5,10 @@
 // on 127.0.0.1 (UDP only, unicast discovery), as the tests require.
 //
 //   ros2_twist_publisher --domain D [--forward V] [--yaw-rate W] [--rate HZ] [--seconds S]
-//                        [--best-effort] [--nan N] [--wait-match S] [--settle S]
+//                        [--best-effort] [--nan N] [--wait-match S] [--settle S] [--mode TEXT]
 //
+// --mode TEXT first publishes TEXT once as a std_msgs/msg/String on rt/skate/mode (/skate/mode),
+// as `ros2 topic pub --once /skate/mode std_msgs/msg/String "{data: TEXT}"` does.
 // --nan N first publishes N commands whose linear.x is NaN (the host must reject them).
 // --settle S (default 0.5) waits after the writer matched before the first write: the writer
 // matches the reader before the reader has matched the writer, and a sample written in that
@@ -33,6 +35,7 @@
 #include <fastdds/dds/topic/Topic.hpp>
 #include <fastdds/dds/topic/TypeSupport.hpp>
 
+#include "ros2_msgsPubSubTypes.h"
 #include "twistPubSubTypes.h"
 
 namespace fdds = eprosima::fastdds::dds;
@@ -45,6 +48,7 @@ struct Args {
   double forward{0.3}, yaw_rate{0.0}, rate{10.0}, seconds{3.0}, wait_match{15.0}, settle{0.5};
   bool best_effort{false};
   int nan{0};
+  std::string mode;
 };
 
 bool Parse(int argc, char** argv, Args* a) {
@@ -67,6 +71,8 @@ bool Parse(int argc, char** argv, Args* a) {
       a->nan = std::atoi(argv[++i]);
     } else if (has && k == "--wait-match") {
       a->wait_match = std::atof(argv[++i]);
+    } else if (has && k == "--mode") {
+      a->mode = argv[++i];
     } else if (has && k == "--settle") {
       a->settle = std::atof(argv[++i]);
     } else {
@@ -114,6 +120,19 @@ int main(int argc, char** argv) {
   fdds::DataWriter* writer = publisher->create_datawriter(topic, wqos);
   if (writer == nullptr) return 1;
 
+  fdds::DataWriter* mode_writer = nullptr;
+  if (!a.mode.empty()) {
+    fdds::TypeSupport string_type(new std_msgs::msg::dds_::String_PubSubType());
+    string_type.register_type(participant);
+    fdds::Topic* mode_topic = participant->create_topic(
+        "rt/skate/mode", string_type.get_type_name(), fdds::TOPIC_QOS_DEFAULT);
+    fdds::DataWriterQos mqos = fdds::DATAWRITER_QOS_DEFAULT;
+    mqos.reliability().kind = fdds::RELIABLE_RELIABILITY_QOS;
+    mqos.durability().kind = fdds::VOLATILE_DURABILITY_QOS;
+    mode_writer = publisher->create_datawriter(mode_topic, mqos);
+    if (mode_writer == nullptr) return 1;
+  }
+
   int code = 0;
   const auto deadline =
       std::chrono::steady_clock::now() + std::chrono::duration<double>(a.wait_match);
@@ -129,6 +148,20 @@ int main(int argc, char** argv) {
   } else {
     std::printf("matched %d subscriber(s)\n", matched.current_count);
     std::this_thread::sleep_for(std::chrono::duration<double>(a.settle));
+    if (mode_writer != nullptr) {
+      fdds::PublicationMatchedStatus mode_matched{};
+      while (mode_writer->get_publication_matched_status(mode_matched) ==
+                 eprosima::fastrtps::types::ReturnCode_t::RETCODE_OK &&
+             mode_matched.current_count == 0 && std::chrono::steady_clock::now() < deadline) {
+        std::this_thread::sleep_for(std::chrono::milliseconds(20));  // bounded by deadline
+      }
+      std::this_thread::sleep_for(std::chrono::duration<double>(a.settle));
+      std_msgs::msg::dds_::String_ text;
+      text.data(a.mode);
+      mode_writer->write(&text);
+      std::printf("mode %s (%s)\n", a.mode.c_str(),
+                  mode_matched.current_count > 0 ? "matched" : "NOT matched");
+    }
     geometry_msgs::msg::dds_::Twist_ twist;
     const int total = a.nan + static_cast<int>(std::lround(a.seconds * a.rate));
     const auto period = std::chrono::duration<double>(1.0 / a.rate);

@@ -44,8 +44,10 @@ sed -e "s|<urdf file=\"anymal_b.urdf\"/>|<urdf file=\"$source_dir/configs/robots
     "$source_dir/configs/robots/anymal_b_wheels.xml" >"$work/robot_lan.xml"
 grep -q 'profile="lan"' "$work/robot_lan.xml"
 
+# --insecure: the lan profile without DDS-Security is refused otherwise (here the namespaces are
+# the whole network).
 ip netns exec "$ns_robot" "${rt_robot[@]}" "$bin/skate-host" "$work/robot_lan.xml" --realtime --sensor-timeout 0.5 \
-  --duration 28 --domain "$domain" --report "$work" 2>"$work/host.err" &
+  --insecure --duration 28 --domain "$domain" --report "$work" 2>"$work/host.err" &
 host=$!
 pids+=("$host")
 sleep 1

@@ -11,7 +11,9 @@ skate_add_test(qp_test LABEL unit SOURCES qp_test.cc LIBS alglib)
 target_include_directories(qp_test SYSTEM PRIVATE /usr/include/libalglib)
 skate_add_test(no_allocation_test LABEL unit
                SOURCES no_allocation_test.cc ../support/allocation_counter.cc
-               LIBS skate::runtime skate::evaluation)
+               LIBS skate::runtime skate::runtime_dds skate::evaluation)
+skate_test_domains(no_allocation_domain 1)  # the ROS 2 state tap's participant (loopback)
+target_compile_definitions(no_allocation_test PRIVATE SKATE_TEST_DOMAIN=${no_allocation_domain})
 add_dependencies(no_allocation_test skate_skates skate_estimators skate_planners skate_controllers
                  skate_ekf skate_skating_planner skate_vmc)
 add_subdirectory(dds)

@@ -9,6 +9,7 @@
 #include <fstream>
 #include <optional>
 #include <random>
+#include <thread>
 #include <vector>
 
 #include "../support/allocation_counter.h"
@@ -20,9 +21,11 @@
 #include "skate/robot_setup.h"
 #include "skate/runtime/control_loop.h"
 #include "skate/runtime/controller_node.h"
+#include "skate/runtime/dds_links.h"
 #include "skate/runtime/host_log.h"
 #include "skate/runtime/loop_driver.h"
 #include "skate/runtime/operator_source.h"
+#include "skate/runtime/ros2_state_publisher.h"
 
 namespace skate {
 namespace {
@@ -135,7 +138,10 @@ class FeedbackRobotLink final : public runtime::RobotLink {
 // The runtime's real control loop (LoopDriver + ControllerNode + ControlLoop + HostLog) for a
 // robot config, over enough steps that the skating gait goes through push and swing, with a
 // scenario script that starts skating at 0.25 s.
-void CheckControlLoopAllocatesNothing(const std::string& config_file, JointMode stance_mode) {
+// `ros2`: with the host's ROS 2 state publisher on the loop (its Observe runs every tick; its
+// own thread, which allocates to publish, is not the loop's and is not counted).
+void CheckControlLoopAllocatesNothing(const std::string& config_file, JointMode stance_mode,
+                                      bool ros2 = false) {
   const RobotConfig config = LoadRobotConfig(config_file);
   PluginLoader loader({SKATE_PLUGIN_BUILD_DIR});
   ConfiguredRobot robot = ConfigureRobot(config, loader, RobotParts::kAll);
@@ -176,10 +182,23 @@ void CheckControlLoopAllocatesNothing(const std::string& config_file, JointMode 
   } op_with_truth;
   op_with_truth.inner = &op;
   op_with_truth.truth = &truth;
+  std::unique_ptr<transport::Participant> participant;
+  std::unique_ptr<runtime::Ros2StatePublisher> tap;
+  if (ros2) {
+    participant = runtime::MakeParticipant(
+        config, {runtime::ProcessRole::kHost, SKATE_TEST_DOMAIN, "", std::nullopt, false});
+    tap = std::make_unique<runtime::Ros2StatePublisher>(*participant, *robot.model, config);
+  }
   runtime::ControllerNode node(&loop, &op_with_truth, &log, nullptr, driver.mutable_timing(),
-                               node_options);
+                               node_options, tap.get());
   const runtime::LoopResult result = driver.Run(link, node);
   log.Close();
+  if (tap) {  // it did publish (a real check that the tap saw the ticks)
+    for (int topic = 0; topic < 4 && tap->published(topic) == 0; ++topic) {
+      std::this_thread::sleep_for(std::chrono::milliseconds(50));  // bounded: 4 × 50 ms
+    }
+    EXPECT_GT(tap->published(0) + tap->published(3), 0u) << "the ROS 2 tap published nothing";
+  }
   EXPECT_EQ(result.end, runtime::LoopEnd::kCompleted) << config_file;
   EXPECT_EQ(result.steps, steps);
   EXPECT_FALSE(loop.faulted()) << config_file << ": " << loop.fault_reason();
@@ -213,6 +232,12 @@ TEST(NoAllocation, ControlLoopSkatingStack) {
 
 // What `skate robot init` adapts for a new robot: gain scales, the push from where the claw
 // meets the ground, the swing from where the skate is (its forward kinematics every swing).
+TEST(NoAllocation, ControlLoopSkatingStackWithTheRos2StateTap) {
+  CheckControlLoopAllocatesNothing(
+      std::string(SKATE_SOURCE_DIR) + "/configs/robots/anymal_b_wheels.xml", JointMode::kTorque,
+      true);
+}
+
 TEST(NoAllocation, ControlLoopSkatingStackAdaptedToANewRobot) {
   std::ifstream in(std::string(SKATE_SOURCE_DIR) + "/configs/robots/anymal_b_wheels.xml");
   std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());

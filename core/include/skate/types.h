@@ -99,6 +99,10 @@ struct RobotState {
   std::vector<Eigen::Vector3d> f_Wi_I;   // per leg, estimated contact force on the robot, N
   TerrainPlane terrain;
   Eigen::Matrix3d R_IC{Eigen::Matrix3d::Identity()};  // control frame orientation
+  // The estimate's uncertainty in ROS's order (nav_msgs/Odometry), zero when the estimator
+  // gives none: pose = (p_IB_I, rotation about I's axes), twist = (v_IB_B, w_IB_B).
+  Eigen::Matrix<double, 6, 6> pose_covariance{Eigen::Matrix<double, 6, 6>::Zero()};
+  Eigen::Matrix<double, 6, 6> twist_covariance{Eigen::Matrix<double, 6, 6>::Zero()};
 
   void SizeFor(int num_joints, int num_legs);
 };

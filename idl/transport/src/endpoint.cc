@@ -10,6 +10,7 @@
 #include "participant_impl.h"
 #include "skate/transport/mapping.h"
 #include "skate_msgsPubSubTypes.h"
+#include "ros2_msgsPubSubTypes.h"
 #include "twistPubSubTypes.h"
 
 namespace skate::transport {

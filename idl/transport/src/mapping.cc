@@ -259,6 +259,9 @@ bool ToDds(const ControllerStatus& in, msg::ControllerStatus* out) {
   out->loop_time_p99(in.loop_time_p99);
   out->loop_time_max(in.loop_time_max);
   out->overruns(in.overruns);
+  out->mode(static_cast<std::uint8_t>(in.mode));
+  out->mode_automatic(in.mode_automatic);
+  out->mode_changes(in.mode_changes);
   return true;
 }
 
@@ -282,6 +285,10 @@ bool FromDds(const msg::ControllerStatus& in, ControllerStatus* out) {
   out->loop_time_p99 = in.loop_time_p99();
   out->loop_time_max = in.loop_time_max();
   out->overruns = in.overruns();
+  if (in.mode() > static_cast<std::uint8_t>(SkateMode::kWalk)) return false;
+  out->mode = static_cast<SkateMode>(in.mode());
+  out->mode_automatic = in.mode_automatic();
+  out->mode_changes = in.mode_changes();
   return true;
 }
 
@@ -318,6 +325,7 @@ bool FromDds(const msg::EStop& in, EStop* out) {
 bool ToDds(const ModeRequest& in, msg::SkateModeRequest* out) {
   out->mode(static_cast<std::uint8_t>(in.mode));
   out->seq(in.seq);
+  out->automatic(in.automatic);
   return true;
 }
 
@@ -325,6 +333,7 @@ bool FromDds(const msg::SkateModeRequest& in, ModeRequest* out) {
   if (in.mode() > static_cast<std::uint8_t>(SkateMode::kWalk)) return false;
   out->mode = static_cast<SkateMode>(in.mode());
   out->seq = in.seq();
+  out->automatic = in.automatic();
   return true;
 }
 
@@ -337,6 +346,173 @@ bool ToDds(const Twist& in, geometry_msgs::msg::dds_::Twist_* out) {
 bool FromDds(const geometry_msgs::msg::dds_::Twist_& in, Twist* out) {
   out->linear = Get(in.linear());
   out->angular = Get(in.angular());
+  return true;
+}
+
+// ---- ROS 2 types --------------------------------------------------------------------------
+
+namespace internal {
+namespace {
+
+void Set(const RosTime& t, builtin_interfaces::msg::dds_::Time_* out) {
+  out->sec(t.sec);
+  out->nanosec(t.nanosec);
+}
+void SetPoint(const Eigen::Vector3d& v, geometry_msgs::msg::dds_::Point_* out) {
+  out->x(v.x());
+  out->y(v.y());
+  out->z(v.z());
+}
+void Set(const Eigen::Quaterniond& q, geometry_msgs::msg::dds_::Quaternion_* out) {
+  out->x(q.x());
+  out->y(q.y());
+  out->z(q.z());
+  out->w(q.w());
+}
+// Row-major, as ROS's float64[N*N] covariances.
+template <int N>
+void SetRowMajor(const Eigen::Matrix<double, N, N>& m, std::array<double, N * N>* out) {
+  for (int r = 0; r < N; ++r) {
+    for (int c = 0; c < N; ++c) (*out)[static_cast<size_t>(r * N + c)] = m(r, c);
+  }
+}
+RosTime Get(const builtin_interfaces::msg::dds_::Time_& t) { return {t.sec(), t.nanosec()}; }
+Eigen::Vector3d GetPoint(const geometry_msgs::msg::dds_::Point_& p) {
+  return {p.x(), p.y(), p.z()};
+}
+Eigen::Quaterniond Get(const geometry_msgs::msg::dds_::Quaternion_& q) {
+  return {q.w(), q.x(), q.y(), q.z()};
+}
+template <int N>
+Eigen::Matrix<double, N, N> GetRowMajor(const std::array<double, N * N>& in) {
+  Eigen::Matrix<double, N, N> m;
+  for (int r = 0; r < N; ++r) {
+    for (int c = 0; c < N; ++c) m(r, c) = in[static_cast<size_t>(r * N + c)];
+  }
+  return m;
+}
+// Assigns in place: equal contents reuse the string's storage.
+void SetString(const std::string& in, std::string* out) {
+  if (*out != in) *out = in;
+}
+
+}  // namespace
+}  // namespace internal
+
+bool ToDds(const ModeText& in, std_msgs::msg::dds_::String_* out) {
+  out->data(std::string(in.text.data(), strnlen(in.text.data(), in.text.size())));
+  return true;
+}
+
+bool FromDds(const std_msgs::msg::dds_::String_& in, ModeText* out) {
+  if (in.data().size() >= out->text.size()) return false;
+  std::fill(std::copy(in.data().begin(), in.data().end(), out->text.begin()), out->text.end(),
+            '\0');
+  return true;
+}
+
+bool ToDds(const Ros2Odometry& in, nav_msgs::msg::dds_::Odometry_* out) {
+  internal::Set(in.stamp, &out->header().stamp());
+  internal::SetString(in.frame_id, &out->header().frame_id());
+  internal::SetString(in.child_frame_id, &out->child_frame_id());
+  internal::SetPoint(in.p_IB_I, &out->pose().pose().position());
+  internal::Set(in.q_IB, &out->pose().pose().orientation());
+  internal::SetRowMajor<6>(in.pose_covariance, &out->pose().covariance());
+  Set(in.v_IB_B, &out->twist().twist().linear());
+  Set(in.w_IB_B, &out->twist().twist().angular());
+  internal::SetRowMajor<6>(in.twist_covariance, &out->twist().covariance());
+  return true;
+}
+
+bool FromDds(const nav_msgs::msg::dds_::Odometry_& in, Ros2Odometry* out) {
+  out->stamp = internal::Get(in.header().stamp());
+  out->frame_id = in.header().frame_id();
+  out->child_frame_id = in.child_frame_id();
+  out->p_IB_I = internal::GetPoint(in.pose().pose().position());
+  out->q_IB = internal::Get(in.pose().pose().orientation());
+  out->pose_covariance = internal::GetRowMajor<6>(in.pose().covariance());
+  out->v_IB_B = Get(in.twist().twist().linear());
+  out->w_IB_B = Get(in.twist().twist().angular());
+  out->twist_covariance = internal::GetRowMajor<6>(in.twist().covariance());
+  return true;
+}
+
+bool ToDds(const Ros2JointState& in, sensor_msgs::msg::dds_::JointState_* out) {
+  const size_t n = in.name.size();
+  if (in.position.size() != n || in.velocity.size() != n || in.effort.size() != n) return false;
+  internal::Set(in.stamp, &out->header().stamp());
+  out->header().frame_id().clear();
+  out->name().resize(n);
+  for (size_t i = 0; i < n; ++i) internal::SetString(in.name[i], &out->name()[i]);
+  out->position() = in.position;
+  out->velocity() = in.velocity;
+  out->effort() = in.effort;
+  return true;
+}
+
+bool FromDds(const sensor_msgs::msg::dds_::JointState_& in, Ros2JointState* out) {
+  const size_t n = in.name().size();
+  if (in.position().size() != n || in.velocity().size() != n || in.effort().size() != n) {
+    return false;
+  }
+  out->stamp = internal::Get(in.header().stamp());
+  out->name = in.name();
+  out->position = in.position();
+  out->velocity = in.velocity();
+  out->effort = in.effort();
+  return true;
+}
+
+bool ToDds(const Ros2Tf& in, tf2_msgs::msg::dds_::TFMessage_* out) {
+  out->transforms().resize(in.transforms.size());
+  for (size_t i = 0; i < in.transforms.size(); ++i) {
+    const Ros2Transform& t = in.transforms[i];
+    geometry_msgs::msg::dds_::TransformStamped_& o = out->transforms()[i];
+    internal::Set(in.stamp, &o.header().stamp());
+    internal::SetString(t.parent, &o.header().frame_id());
+    internal::SetString(t.child, &o.child_frame_id());
+    Set(t.p_PC_P, &o.transform().translation());
+    internal::Set(t.q_PC, &o.transform().rotation());
+  }
+  return true;
+}
+
+bool FromDds(const tf2_msgs::msg::dds_::TFMessage_& in, Ros2Tf* out) {
+  out->transforms.resize(in.transforms().size());
+  for (size_t i = 0; i < in.transforms().size(); ++i) {
+    const geometry_msgs::msg::dds_::TransformStamped_& t = in.transforms()[i];
+    if (i == 0) out->stamp = internal::Get(t.header().stamp());
+    out->transforms[i].parent = t.header().frame_id();
+    out->transforms[i].child = t.child_frame_id();
+    out->transforms[i].p_PC_P = Get(t.transform().translation());
+    out->transforms[i].q_PC = internal::Get(t.transform().rotation());
+  }
+  return true;
+}
+
+bool ToDds(const Ros2Imu& in, sensor_msgs::msg::dds_::Imu_* out) {
+  internal::Set(in.stamp, &out->header().stamp());
+  internal::SetString(in.frame_id, &out->header().frame_id());
+  internal::Set(in.orientation, &out->orientation());
+  internal::SetRowMajor<3>(in.orientation_covariance, &out->orientation_covariance());
+  Set(in.angular_velocity, &out->angular_velocity());
+  internal::SetRowMajor<3>(in.angular_velocity_covariance, &out->angular_velocity_covariance());
+  Set(in.linear_acceleration, &out->linear_acceleration());
+  internal::SetRowMajor<3>(in.linear_acceleration_covariance,
+                           &out->linear_acceleration_covariance());
+  return true;
+}
+
+bool FromDds(const sensor_msgs::msg::dds_::Imu_& in, Ros2Imu* out) {
+  out->stamp = internal::Get(in.header().stamp());
+  out->frame_id = in.header().frame_id();
+  out->orientation = internal::Get(in.orientation());
+  out->orientation_covariance = internal::GetRowMajor<3>(in.orientation_covariance());
+  out->angular_velocity = Get(in.angular_velocity());
+  out->angular_velocity_covariance = internal::GetRowMajor<3>(in.angular_velocity_covariance());
+  out->linear_acceleration = Get(in.linear_acceleration());
+  out->linear_acceleration_covariance =
+      internal::GetRowMajor<3>(in.linear_acceleration_covariance());
   return true;
 }
 

@@ -13,6 +13,7 @@
 #include "skate/config/parameter_reader.h"
 #include "skate/config/sensor_spec.h"
 #include "skate/math/plane_fit.h"
+#include "skate/math/so3.h"
 #include "skate/model/robot_model.h"
 #include "skate/plugin/plugin_abi.h"
 #include "skate/plugin/skate_model.h"
@@ -33,6 +34,7 @@ class EkfEstimator final : public StateEstimator {
     EkfNoise noise;
     noise.accelerometer = p.GetDouble("accelerometer_noise", noise.accelerometer, 0.0, 10.0);
     noise.gyro = p.GetDouble("gyro_noise", noise.gyro, 0.0, 10.0);
+    gyro_noise_ = noise.gyro;
     noise.accelerometer_bias =
         p.GetDouble("accelerometer_bias_walk", noise.accelerometer_bias, 0.0, 1.0);
     noise.gyro_bias = p.GetDouble("gyro_bias_walk", noise.gyro_bias, 0.0, 1.0);
@@ -243,11 +245,37 @@ class EkfEstimator final : public StateEstimator {
     }
     state->terrain = terrain_;
     state->R_IC = ControlFrameRotation(terrain_.n_I, ekf_.R_IB());
+    FillCovariances(state);
     return UpdateStatus::Ok();
   }
 
  private:
   static constexpr int kHistory = 12;
+
+  // The error state's covariance in ROS's order. Error state [δp δv δθ δb_a δb_g ...] with
+  // R = R̂ Exp(δθ): the rotation error about I's axes is R δθ; v_B = Rᵀ v gives
+  // δv_B = Rᵀ δv + [v_B]× δθ; ω_B = gyro - b_g gives δω_B = -δb_g plus the gyro's white noise
+  // over a control period.
+  void FillCovariances(RobotState* state) const {
+    const auto& P = ekf_.covariance();
+    const Eigen::Matrix3d& R = ekf_.R_IB();
+    const Eigen::Vector3d v_B = R.transpose() * ekf_.v_IB_I();
+    // By 3×3 blocks: a tick pays for what is not zero only.
+    Eigen::Matrix<double, 6, 6>& C = state->pose_covariance;
+    C.topLeftCorner<3, 3>() = P.block<3, 3>(0, 0);
+    C.topRightCorner<3, 3>().noalias() = P.block<3, 3>(0, 6) * R.transpose();
+    C.bottomLeftCorner<3, 3>() = C.topRightCorner<3, 3>().transpose();
+    C.bottomRightCorner<3, 3>().noalias() = R * P.block<3, 3>(6, 6) * R.transpose();
+    Eigen::Matrix<double, 3, 6> A;  // δv_B on (δv, δθ)
+    A << R.transpose(), Skew(v_B);
+    Eigen::Matrix<double, 6, 6>& T = state->twist_covariance;
+    T.topLeftCorner<3, 3>().noalias() = A * P.block<6, 6>(3, 3) * A.transpose();
+    T.topRightCorner<3, 3>().noalias() = -A * P.block<6, 3>(3, 12);
+    T.bottomLeftCorner<3, 3>() = T.topRightCorner<3, 3>().transpose();
+    T.bottomRightCorner<3, 3>() =
+        P.block<3, 3>(12, 12) +
+        (gyro_noise_ * gyro_noise_ / dt_default_) * Eigen::Matrix3d::Identity();
+  }
   static constexpr int kPast = 400;  // estimates remembered for delayed measurements (1 s)
   struct Past {
     double time{0.0};
@@ -385,6 +413,7 @@ class EkfEstimator final : public StateEstimator {
   bool claw_down_[kMaxLegs] = {};
   bool claw_changed_[kMaxLegs] = {};
   double dt_default_{0.0025};
+  double gyro_noise_{0.005};  // rad/s/√Hz, the EKF's own (EkfNoise::gyro)
   bool on_skates_{true};
   TerrainPlane initial_terrain_, terrain_;
   bool initialized_{false};

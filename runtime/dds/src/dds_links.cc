@@ -2,6 +2,9 @@
 
 #include <time.h>
 
+#include <cstdio>
+#include <stdexcept>
+
 #include "skate/transport/dds_environment.h"
 #include "skate/transport/security.h"
 
@@ -59,6 +62,26 @@ std::unique_ptr<transport::Participant> MakeParticipant(const RobotConfig& confi
   }
   po.security =
       transport::SecurityFilesIn(transport::ResolveSecurityDir(request.security_dir), identity);
+  // Open to the network only on purpose: on "lan" without DDS-Security any participant there may
+  // command the robot (rt/cmd_vel, skate/mode_request, skate/joint_command ...).
+  const bool commands_robot =
+      request.role == ProcessRole::kHost || request.role == ProcessRole::kHal;
+  if (commands_robot && config.dds_profile != "loopback" && !po.security.enabled()) {
+    const bool insecure = request.insecure || config.dds_insecure;
+    if (!insecure) {
+      throw std::runtime_error(
+          "the DDS profile '" + config.dds_profile + "' (" + config.file +
+          ") without DDS-Security lets any participant on the network command the robot; give "
+          "--security DIR (skate security init), or say it is meant: --insecure or <dds "
+          "insecure=\"true\"> (docs/ros2.md)");
+    }
+    std::fprintf(stderr,
+                 "%s: INSECURE: DDS profile '%s' without DDS-Security on domain %d: anyone on "
+                 "this network can publish rt/cmd_vel, rt/skate/mode, skate/mode_request, "
+                 "skate/joint_command and skate/estop to this robot and read every topic it "
+                 "publishes\n",
+                 po.name.c_str(), config.dds_profile.c_str(), po.domain);
+  }
   po.lockstep_lease = request.lockstep_lease;
   return std::make_unique<transport::Participant>(po);
 }
@@ -111,8 +134,20 @@ LinkStatus DdsControllerLink::Receive(std::int64_t step, JointCommand* command,
 PeerHealth DdsControllerLink::Peer() { return ToPeerHealth(lockstep_.commands().Peer()); }
 
 DdsOperatorInput::DdsOperatorInput(transport::Participant& participant,
-                                   const OperatorLimits& limits)
-    : twist_(participant), mode_(participant), filter_(limits) {}
+                                   const OperatorLimits& limits, const TeleopSpec& teleop)
+    : twist_(participant),
+      mode_(participant),
+      mode_text_(participant),
+      filter_(limits),
+      arbiter_(teleop) {}
+
+void DdsOperatorInput::Apply(const transport::ModeRequest& request) {
+  if (request.automatic) {
+    arbiter_.RequestAuto();
+  } else {
+    arbiter_.Request(request.mode);
+  }
+}
 
 OperatorCommand DdsOperatorInput::CommandFor(const SensorFrame& sensors) {
   const double time = sensors.time;
@@ -127,8 +162,17 @@ OperatorCommand DdsOperatorInput::CommandFor(const SensorFrame& sensors) {
     first_command_wall_time_ = static_cast<double>(now.tv_sec) + now.tv_nsec * 1e-9;
   }
   transport::ModeRequest request;
-  if (mode_.TakeLatest(&request)) filter_.SetMode(request.mode);
-  return filter_.Update(time);
+  if (mode_.TakeLatest(&request)) Apply(request);
+  transport::ModeText text;
+  if (mode_text_.TakeLatest(&text)) {
+    transport::ModeRequest named;
+    if (transport::ParseModeText(text, &named)) {
+      Apply(named);
+    } else {
+      ++mode_rejected_;
+    }
+  }
+  return arbiter_.Arbitrate(time, filter_.Update(time));
 }
 
 void DdsOperatorInput::Report(evaluation::HostSummary* s) const {
@@ -137,9 +181,12 @@ void DdsOperatorInput::Report(evaluation::HostSummary* s) const {
   s->operator_deadman_stops = filter_.deadman_stops();
   s->operator_first_command_time = filter_.first_command_time();
   s->operator_first_command_wall_time = first_command_wall_time_;
+  s->operator_mode_rejected = mode_rejected_;
+  s->operator_mode_changes = arbiter_.changes();
 }
 
-void DdsStatusSink::Publish(const ControlLoop& loop, const LoopTiming& timing) {
+void DdsStatusSink::Publish(const ControlLoop& loop, const LoopTiming& timing,
+                            const OperatorCommand& command, const OperatorSource& op) {
   const RobotState& e = loop.state();
   transport::ControllerStatus& s = status_;
   s.step = e.step;
@@ -157,6 +204,9 @@ void DdsStatusSink::Publish(const ControlLoop& loop, const LoopTiming& timing) {
   s.loop_time_p99 = timing.compute.Quantile(0.99);
   s.loop_time_max = timing.compute.max();
   s.overruns = static_cast<std::uint64_t>(timing.overruns);
+  s.mode = command.mode;
+  s.mode_automatic = op.mode_automatic();
+  s.mode_changes = op.mode_changes();
   writer_.Publish(s);
 }
 

@@ -14,6 +14,7 @@
 #include <fastdds/rtps/common/SerializedPayload.h>
 
 #include "../../support/allocation_counter.h"
+#include "ros2_msgsPubSubTypes.h"
 #include "skate/transport/dds_environment.h"
 #include "skate/transport/mapping.h"
 #include "skate_msgsPubSubTypes.h"
@@ -266,6 +267,118 @@ TEST(DdsMapping, RosTwistTypeName) {
   // rmw_fastrtps's name for geometry_msgs/msg/Twist: renaming breaks ROS 2 interop.
   geometry_msgs::msg::dds_::Twist_PubSubType support;
   EXPECT_STREQ(support.getName(), "geometry_msgs::msg::dds_::Twist_");
+}
+
+TEST(DdsMapping, RosStateTypeNames) {
+  // rmw_fastrtps's names: a ROS 2 subscriber matches on them.
+  EXPECT_STREQ(nav_msgs::msg::dds_::Odometry_PubSubType().getName(),
+               "nav_msgs::msg::dds_::Odometry_");
+  EXPECT_STREQ(sensor_msgs::msg::dds_::JointState_PubSubType().getName(),
+               "sensor_msgs::msg::dds_::JointState_");
+  EXPECT_STREQ(tf2_msgs::msg::dds_::TFMessage_PubSubType().getName(),
+               "tf2_msgs::msg::dds_::TFMessage_");
+  EXPECT_STREQ(sensor_msgs::msg::dds_::Imu_PubSubType().getName(), "sensor_msgs::msg::dds_::Imu_");
+  EXPECT_STREQ(std_msgs::msg::dds_::String_PubSubType().getName(), "std_msgs::msg::dds_::String_");
+}
+
+TEST(DdsMapping, ModeTextNamesEveryModeAndAutoAndNothingElse) {
+  const auto parse = [](const std::string& text, ModeRequest* out) {
+    std_msgs::msg::dds_::String_ sample;
+    sample.data(text);
+    ModeText t;
+    return FromDds(ThroughCdr<std_msgs::msg::dds_::String_PubSubType>(sample), &t) &&
+           ParseModeText(t, out);
+  };
+  ModeRequest r;
+  ASSERT_TRUE(parse("skate_backward", &r));
+  EXPECT_FALSE(r.automatic);
+  EXPECT_EQ(r.mode, SkateMode::kSkateBackward);
+  ASSERT_TRUE(parse("walk", &r));
+  EXPECT_EQ(r.mode, SkateMode::kWalk);
+  ASSERT_TRUE(parse("auto", &r));
+  EXPECT_TRUE(r.automatic);
+  ASSERT_TRUE(parse("stand", &r));
+  EXPECT_FALSE(r.automatic);
+  EXPECT_EQ(r.mode, SkateMode::kStand);
+  r.mode = SkateMode::kWalk;
+  EXPECT_FALSE(parse("Stand", &r));
+  EXPECT_FALSE(parse("stand ", &r));
+  EXPECT_FALSE(parse("", &r));
+  EXPECT_FALSE(parse(std::string(kMaxText, 'a'), &r));  // too long: refused, not truncated
+  EXPECT_EQ(r.mode, SkateMode::kWalk);                  // a refused text changes nothing
+
+  msg::SkateModeRequest own;
+  ASSERT_TRUE(ToDds(ModeRequest{SkateMode::kStand, 4, true}, &own));
+  ModeRequest back;
+  ASSERT_TRUE(FromDds(ThroughCdr<msg::SkateModeRequestPubSubType>(own), &back));
+  EXPECT_TRUE(back.automatic);
+  EXPECT_EQ(back.seq, 4u);
+}
+
+TEST(DdsMapping, RosStateThroughCdr) {
+  Ros2Odometry odom;
+  odom.stamp = ToRosTime(12.0025);
+  EXPECT_EQ(odom.stamp.sec, 12);
+  EXPECT_EQ(odom.stamp.nanosec, 2500000u);
+  odom.frame_id = "odom";
+  odom.child_frame_id = "base";
+  odom.p_IB_I = {1.5, -2.0, 0.5};
+  odom.q_IB = Eigen::Quaterniond(Eigen::AngleAxisd(0.3, Eigen::Vector3d::UnitZ()));
+  odom.v_IB_B = {0.4, 0.01, -0.02};
+  for (int k = 0; k < 36; ++k) odom.pose_covariance(k / 6, k % 6) = k;  // row-major on the wire
+  nav_msgs::msg::dds_::Odometry_ o;
+  ASSERT_TRUE(ToDds(odom, &o));
+  EXPECT_EQ(o.pose().covariance()[7], 7.0);    // row 1, column 1
+  EXPECT_EQ(o.pose().covariance()[11], 11.0);  // row 1, column 5
+  EXPECT_EQ(o.pose().pose().orientation().w(), odom.q_IB.w());
+  Ros2Odometry back;
+  ASSERT_TRUE(FromDds(ThroughCdr<nav_msgs::msg::dds_::Odometry_PubSubType>(o), &back));
+  EXPECT_EQ(back.frame_id, "odom");
+  EXPECT_EQ(back.child_frame_id, "base");
+  EXPECT_EQ(back.p_IB_I, odom.p_IB_I);
+  EXPECT_EQ(back.v_IB_B, odom.v_IB_B);
+  EXPECT_EQ(back.pose_covariance, odom.pose_covariance);
+  EXPECT_EQ(back.stamp.nanosec, odom.stamp.nanosec);
+
+  Ros2JointState joints;
+  joints.name = {"LF_HAA", "LF_HFE"};
+  joints.position = {0.1, 0.2};
+  joints.velocity = {1.0, 2.0};
+  joints.effort = {3.0, 4.0};
+  sensor_msgs::msg::dds_::JointState_ j;
+  ASSERT_TRUE(ToDds(joints, &j));
+  Ros2JointState joints_back;
+  ASSERT_TRUE(FromDds(ThroughCdr<sensor_msgs::msg::dds_::JointState_PubSubType>(j), &joints_back));
+  EXPECT_EQ(joints_back.name, joints.name);
+  EXPECT_EQ(joints_back.effort, joints.effort);
+  joints.effort.pop_back();  // sizes must agree
+  EXPECT_FALSE(ToDds(joints, &j));
+
+  Ros2Tf tf;
+  tf.stamp = ToRosTime(3.5);
+  tf.transforms = {{"odom", "base", {1, 2, 3}, Eigen::Quaterniond::Identity()},
+                   {"base", "LF_HIP", {0.3, 0.1, 0}, Eigen::Quaterniond(0, 1, 0, 0)}};
+  tf2_msgs::msg::dds_::TFMessage_ t;
+  ASSERT_TRUE(ToDds(tf, &t));
+  Ros2Tf tf_back;
+  ASSERT_TRUE(FromDds(ThroughCdr<tf2_msgs::msg::dds_::TFMessage_PubSubType>(t), &tf_back));
+  ASSERT_EQ(tf_back.transforms.size(), 2u);
+  EXPECT_EQ(tf_back.transforms[1].parent, "base");
+  EXPECT_EQ(tf_back.transforms[1].child, "LF_HIP");
+  EXPECT_EQ(tf_back.transforms[1].q_PC.x(), 1.0);
+  EXPECT_EQ(t.transforms()[1].header().stamp().sec(), 3);
+
+  Ros2Imu imu;
+  imu.frame_id = "base";
+  imu.angular_velocity = {0.1, 0.2, 0.3};
+  imu.angular_velocity_covariance(2, 2) = 5.0;
+  sensor_msgs::msg::dds_::Imu_ m;
+  ASSERT_TRUE(ToDds(imu, &m));
+  EXPECT_EQ(m.angular_velocity_covariance()[8], 5.0);
+  Ros2Imu imu_back;
+  ASSERT_TRUE(FromDds(ThroughCdr<sensor_msgs::msg::dds_::Imu_PubSubType>(m), &imu_back));
+  EXPECT_EQ(imu_back.angular_velocity, imu.angular_velocity);
+  EXPECT_EQ(imu_back.frame_id, "base");
 }
 
 TEST(DdsMapping, RealTimeMappingAllocatesNothing) {

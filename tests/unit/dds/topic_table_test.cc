@@ -31,7 +31,7 @@ TEST(TopicTable, NamesAreUniqueAndEveryTopicHasAPublisherAndASubscriber) {
     EXPECT_NE(t.subscribers, 0u) << t.name;
     EXPECT_FALSE(t.profile.empty()) << t.name;
   }
-  EXPECT_EQ(names.size(), 9u);
+  EXPECT_EQ(names.size(), 14u);
 }
 
 TEST(TopicTable, TheDefaultTopicOfEachTypeIsItsTableRow) {
@@ -44,7 +44,7 @@ TEST(TopicTable, TheDefaultTopicOfEachTypeIsItsTableRow) {
 TEST(TopicTable, DocsListExactlyTheTableTopics) {
   std::ifstream in(std::string(SKATE_SOURCE_DIR) + "/docs/dds.md");
   ASSERT_TRUE(in) << "docs/dds.md";
-  const std::regex row(R"(^\| `([^`]+)` \| `([^`]+)` \| ([^|]+) \| ([^|]+) \| ([a-z_]+) \|)");
+  const std::regex row(R"(^\| `([^`]+)` \| `([^`]+)` \| ([^|]+) \| ([^|]+) \| ([a-z0-9_]+) \|)");
   std::map<std::string, std::smatch> rows;
   std::map<std::string, std::string> lines;
   for (std::string line; std::getline(in, line);) {

@@ -8,7 +8,10 @@
 //            mount_rpy="0 0.4 0"/> ...                    optional: this leg's (overrides)
 //     </legs>
 //     <rates control_hz="400" physics_hz="1200"/>       physics a whole multiple of control
-//     <dds domain="42" profile="loopback"/>
+//     <dds domain="42" profile="loopback"/>             profile "lan" needs DDS-Security or
+//                                                        insecure="true" (skate-host, skate-hal)
+//     <teleop mode="auto" auto_start_speed="0.05" .../>  optional: live operator (TeleopSpec)
+//     <ros2 publish="true" odom_hz="50" .../>            optional: ROS 2 state topics (Ros2Spec)
 //     <sensors>                                          optional, ANYmal-class defaults
 //       <imu gyro_noise_density="1.745e-4" latency_steps="3" .../>   (skate/config/sensor_spec.h)
 //       <joint_encoders position_resolution="3.835e-4" .../>
@@ -58,6 +61,28 @@ struct SetupCheckSpec {
   int line{0};                           // of <setup_check>, 0 when absent
 };
 
+// How the host takes a live operator's commands (<teleop>): with mode "auto" a Twist alone
+// drives the robot (skate/runtime/mode_arbiter.h); "explicit" waits for a mode request.
+struct TeleopSpec {
+  bool auto_mode{true};
+  double auto_start_speed{0.05};    // m/s: |forward| above this starts skating (from stand)
+  double auto_stop_speed{0.02};     // m/s: below this (and no yaw) counts as idle
+  double auto_turn_yaw_rate{0.05};  // rad/s: |yaw rate| above this is a turn, not idle
+  double auto_idle_time{1.0};       // s of robot time idle before returning to stand
+  int line{0};                      // of <teleop>, 0 when absent
+};
+
+// The ROS 2-typed state the host publishes (<ros2>): rt/odom, rt/joint_states, rt/tf, rt/imu.
+struct Ros2Spec {
+  bool publish{true};
+  double odom_hz{50.0};
+  double joint_states_hz{50.0};
+  double tf_hz{50.0};
+  double imu_hz{100.0};
+  std::string odom_frame{"odom"};  // the estimate's world frame; the child is the URDF's base
+  int line{0};
+};
+
 struct LegConfig {
   std::string name;
   std::string foot_frame;
@@ -91,6 +116,10 @@ struct RobotConfig {
   PluginConfig controller;
   SensorSpec sensors;      // <sensors>: ANYmal-class defaults
   ActuatorSpec actuators;  // <actuators>
+  // Appended (the plugin ABI's layout of the fields above is unchanged):
+  TeleopSpec teleop;         // <teleop>
+  Ros2Spec ros2;             // <ros2>
+  bool dds_insecure{false};  // <dds insecure="true">: a "lan" profile without DDS-Security
 
   int physics_steps_per_control() const;
 };

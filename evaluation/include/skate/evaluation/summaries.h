@@ -61,7 +61,9 @@ struct HostSummary {
   std::string fault_source;  // estimator, planner, controller, host
   std::int64_t fault_step{-1};
   std::uint64_t operator_rejected{0}, operator_accepted{0}, operator_deadman_stops{0};
-  double operator_first_command_time{-1.0};       // s robot time, -1: none
+  std::uint64_t operator_mode_rejected{0};   // mode requests not understood (rt/skate/mode text)
+  std::uint64_t operator_mode_changes{0};    // mode changes in force (requested or "auto")
+  double operator_first_command_time{-1.0};  // s robot time, -1: none
   double operator_first_command_wall_time{-1.0};  // s CLOCK_REALTIME, -1: none
   std::string end;                                // how the loop ended (runtime::ToString(LoopEnd))
   bool deactivated{false};                        // every plugin's Deactivate ran

@@ -26,6 +26,7 @@ struct LoopCli {
   std::optional<double> peer_lease;           // s; default lockstep 5, real time the profile's
   std::string report;
   std::string security;  // DDS-Security directory (skate security init)
+  bool insecure{false};  // a "lan" profile without DDS-Security is meant (host, HAL)
   bool quiet{false};
 };
 

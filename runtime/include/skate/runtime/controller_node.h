@@ -14,11 +14,21 @@
 
 namespace skate::runtime {
 
-// Where the host's status goes every few ticks (DDS: skate/controller_status).
+// Where the host's status goes every few ticks (DDS: skate/controller_status). `command` is
+// the operator command of the tick, `op` where it came from (its mode arbitration).
 class StatusSink {
  public:
   virtual ~StatusSink() = default;
-  virtual void Publish(const ControlLoop& loop, const LoopTiming& timing) = 0;
+  virtual void Publish(const ControlLoop& loop, const LoopTiming& timing,
+                       const OperatorCommand& command, const OperatorSource& op) = 0;
+};
+
+// Sees every tick's sensors and loop state (the ROS 2 state publisher). Real time: it copies
+// what it needs and returns; whatever is slow happens on its own thread.
+class StateTap {
+ public:
+  virtual ~StateTap() = default;
+  virtual void Observe(const SensorFrame& sensors, const ControlLoop& loop) noexcept = 0;
 };
 
 struct ControllerNodeOptions {
@@ -29,9 +39,9 @@ struct ControllerNodeOptions {
 
 class ControllerNode final : public LoopNode<SensorFrame, JointCommand> {
  public:
-  // Everything must outlive the node; `log` and `status` may be null.
+  // Everything must outlive the node; `log`, `status` and `tap` may be null.
   ControllerNode(ControlLoop* loop, OperatorSource* op, HostLog* log, StatusSink* status,
-                 LoopTiming* timing, const ControllerNodeOptions& options);
+                 LoopTiming* timing, const ControllerNodeOptions& options, StateTap* tap = nullptr);
 
   void Activate() override { loop_.Activate(); }
   void Deactivate() noexcept override { loop_.Deactivate(); }
@@ -45,6 +55,7 @@ class ControllerNode final : public LoopNode<SensorFrame, JointCommand> {
   OperatorSource& operator_;
   HostLog* log_;
   StatusSink* status_;
+  StateTap* tap_;
   LoopTiming& timing_;
   ControllerNodeOptions options_;
   LogRecord record_;

@@ -16,6 +16,7 @@ struct ControllerSetup {
   RobotLink* link{nullptr};
   OperatorSource* operator_source{nullptr};
   StatusSink* status{nullptr};            // optional
+  StateTap* state_tap{nullptr};           // optional (ROS 2 state)
   const BaseGroundTruth* truth{nullptr};  // in-process only (see ControlLoop)
   std::string report;                     // logs + host_summary.json; "" writes none
   LoopOptions loop;

@@ -2,6 +2,8 @@
 // Where the host's operator command comes from each tick: a scenario's timed script (applied by
 // step number, so lockstep runs are deterministic) or a live operator (DDS, dds_links.h).
 
+#include <cstdint>
+
 #include "skate/config/scenario_config.h"
 #include "skate/evaluation/summaries.h"
 #include "skate/types.h"
@@ -16,6 +18,10 @@ class OperatorSource {
   // The operator figures of the host summary (accepted, rejected, deadman stops, ...).
   virtual void Report(evaluation::HostSummary* /*summary*/) const {}
   virtual const char* name() const = 0;
+  // Whether the mode in force was chosen from the velocity ("auto"), and how many times the
+  // mode changed (controller status).
+  virtual bool mode_automatic() const { return false; }
+  virtual std::uint32_t mode_changes() const { return 0; }
 };
 
 // A scenario's <commands>, by step number.

@@ -9,6 +9,7 @@
 // is a pure function of the value. FromDds returns false on a malformed sample (count above
 // the bound, unknown joint or skate mode) and leaves `*out` unspecified.
 
+#include "ros2_msgs.h"
 #include "skate/transport/messages.h"
 #include "skate/types.h"
 #include "skate_msgs.h"
@@ -42,5 +43,18 @@ bool FromDds(const msg::SkateModeRequest& in, ModeRequest* out);
 
 bool ToDds(const Twist& in, geometry_msgs::msg::dds_::Twist_* out);
 bool FromDds(const geometry_msgs::msg::dds_::Twist_& in, Twist* out);
+
+// ROS 2 types. Text longer than kMaxText - 1 is refused (false), never truncated.
+bool ToDds(const ModeText& in, std_msgs::msg::dds_::String_* out);
+bool FromDds(const std_msgs::msg::dds_::String_& in, ModeText* out);
+// The host's ROS 2 state (readers: Skate's own tools; FromDds allocates, off the real-time path).
+bool ToDds(const Ros2Odometry& in, nav_msgs::msg::dds_::Odometry_* out);
+bool FromDds(const nav_msgs::msg::dds_::Odometry_& in, Ros2Odometry* out);
+bool ToDds(const Ros2JointState& in, sensor_msgs::msg::dds_::JointState_* out);
+bool FromDds(const sensor_msgs::msg::dds_::JointState_& in, Ros2JointState* out);
+bool ToDds(const Ros2Tf& in, tf2_msgs::msg::dds_::TFMessage_* out);
+bool FromDds(const tf2_msgs::msg::dds_::TFMessage_& in, Ros2Tf* out);
+bool ToDds(const Ros2Imu& in, sensor_msgs::msg::dds_::Imu_* out);
+bool FromDds(const sensor_msgs::msg::dds_::Imu_& in, Ros2Imu* out);
 
 }  // namespace skate::transport

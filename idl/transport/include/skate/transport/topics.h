@@ -55,7 +55,22 @@ const char* Name(unsigned identity);  // "host", "sim", ...
     "the skate mode: operator -> host")                                                            \
   X(::skate::transport::Twist, ::geometry_msgs::msg::dds_::Twist_, "rt/cmd_vel", "cmd_vel",        \
     identity::kTeleop, identity::kHost | identity::kObserver,                                      \
-    "velocity as a ROS 2 geometry_msgs/msg/Twist: operator / ROS 2 -> host")
+    "velocity as a ROS 2 geometry_msgs/msg/Twist: operator / ROS 2 -> host")                       \
+  X(::skate::transport::ModeText, ::std_msgs::msg::dds_::String_, "rt/skate/mode", "cmd_vel",      \
+    identity::kTeleop, identity::kHost | identity::kObserver,                                      \
+    "the skate mode by name (auto, stand, ...) as a ROS 2 std_msgs/msg/String: -> host")           \
+  X(::skate::transport::Ros2Odometry, ::nav_msgs::msg::dds_::Odometry_, "rt/odom", "ros2_default", \
+    identity::kHost, identity::kTeleop | identity::kObserver,                                      \
+    "the estimate with its covariance as nav_msgs/msg/Odometry: host -> ROS 2")                    \
+  X(::skate::transport::Ros2JointState, ::sensor_msgs::msg::dds_::JointState_, "rt/joint_states",  \
+    "ros2_default", identity::kHost, identity::kTeleop | identity::kObserver,                      \
+    "measured joints as sensor_msgs/msg/JointState: host -> ROS 2")                                \
+  X(::skate::transport::Ros2Tf, ::tf2_msgs::msg::dds_::TFMessage_, "rt/tf", "ros2_tf",             \
+    identity::kHost, identity::kTeleop | identity::kObserver,                                      \
+    "odom -> base -> links as tf2_msgs/msg/TFMessage: host -> ROS 2")                              \
+  X(::skate::transport::Ros2Imu, ::sensor_msgs::msg::dds_::Imu_, "rt/imu", "ros2_sensor_data",     \
+    identity::kHost, identity::kTeleop | identity::kObserver,                                      \
+    "the IMU as sensor_msgs/msg/Imu: host -> ROS 2")
 
 struct TopicInfo {
   std::string_view name;      // DDS topic name

@@ -11,6 +11,7 @@
 #include "skate/config/robot_config.h"
 #include "skate/runtime/controller_node.h"
 #include "skate/runtime/link.h"
+#include "skate/runtime/mode_arbiter.h"
 #include "skate/runtime/operator_filter.h"
 #include "skate/transport/endpoint.h"
 #include "skate/transport/lockstep.h"
@@ -33,6 +34,9 @@ struct ParticipantRequest {
   std::string security_dir;   // a command-line --security (then $SKATE_DDS_SECURITY)
   // The lockstep topics' liveliness lease (LoopCli::peer_lease); unset: the profile's 100 ms.
   std::optional<std::chrono::nanoseconds> lockstep_lease;
+  // A non-loopback profile without DDS-Security is refused for the host and the HAL unless this
+  // (--insecure) or the robot config's <dds insecure="true"> says it is meant.
+  bool insecure{false};
 };
 
 // Throws std::runtime_error (or std::invalid_argument for a bad domain) naming what is wrong.
@@ -80,20 +84,31 @@ class DdsControllerLink final : public ControllerLink {
   transport::SimLockstep lockstep_;
 };
 
-// Live operator commands (rt/cmd_vel as a ROS 2 Twist, skate/mode_request) through the
-// OperatorFilter: bounded, non-finite rejected, decelerating to a stop when they stop
-// arriving (the deadman, in robot time). Real time: nothing allocates.
+// Live operator commands (rt/cmd_vel as a ROS 2 Twist; the mode from skate/mode_request or,
+// by name, rt/skate/mode as a ROS 2 std_msgs/String) through the OperatorFilter (bounded,
+// non-finite rejected, decelerating to a stop when they stop arriving: the deadman, in robot
+// time) and the ModeArbiter ("auto", the robot config's <teleop> default: the Twist alone
+// chooses the mode). Real time: nothing allocates.
 class DdsOperatorInput final : public OperatorSource {
  public:
-  DdsOperatorInput(transport::Participant& participant, const OperatorLimits& limits);
+  DdsOperatorInput(transport::Participant& participant, const OperatorLimits& limits,
+                   const TeleopSpec& teleop);
   OperatorCommand CommandFor(const SensorFrame& sensors) override;
   void Report(evaluation::HostSummary* summary) const override;
-  const char* name() const override { return "operator over DDS"; }
+  const char* name() const override {
+    return arbiter_.automatic() ? "operator over DDS (mode auto)" : "operator over DDS";
+  }
+  bool mode_automatic() const override { return arbiter_.automatic(); }
+  std::uint32_t mode_changes() const override { return arbiter_.changes(); }
 
  private:
+  void Apply(const transport::ModeRequest& request);
   transport::Reader<transport::Twist> twist_;
   transport::Reader<transport::ModeRequest> mode_;
+  transport::Reader<transport::ModeText> mode_text_;
   OperatorFilter filter_;
+  ModeArbiter arbiter_;
+  std::uint64_t mode_rejected_{0};
   double first_command_wall_time_{-1.0};
 };
 
@@ -101,7 +116,8 @@ class DdsOperatorInput final : public OperatorSource {
 class DdsStatusSink final : public StatusSink {
  public:
   explicit DdsStatusSink(transport::Participant& participant) : writer_(participant) {}
-  void Publish(const ControlLoop& loop, const LoopTiming& timing) override;
+  void Publish(const ControlLoop& loop, const LoopTiming& timing, const OperatorCommand& command,
+               const OperatorSource& op) override;
 
  private:
   transport::Writer<transport::ControllerStatus> writer_;
