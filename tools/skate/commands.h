@@ -41,6 +41,7 @@ struct RunOptions {
   std::vector<std::string> sim_options;
   bool inprocess{false};      // skate-inprocess instead of skate-sim + skate-host over DDS
   bool evaluate_only{false};  // evaluate an existing report folder, run nothing
+  bool view{false};           // then write the replay page into <report>/view (skate view)
   bool quiet{false};
   std::vector<std::string> command_line;  // for the report's provenance
 };
@@ -48,6 +49,8 @@ struct RunOptions {
 // criteria hold, 1 some fail, 2 bad input, 3 the run failed, 5 the simulator and the host both
 // lost each other (no result).
 int RunScenario(const RunOptions& options);
+// The replay page of a run's report folder into <report>/view (view_command.cc); exit code.
+int WriteRunReplay(const std::string& report);
 
 struct RegressOptions {
   std::string configs{"configs"};        // holds scenarios/ and reference/

@@ -2,6 +2,8 @@
 // checks and the gnuplot scripts of every figure are one report, read together.
 #include "regress_report.h"
 
+#include "regress_index.h"
+
 #include <algorithm>
 
 #include <fcntl.h>
@@ -547,6 +549,8 @@ std::vector<std::string> WriteRegressReport(const RegressOptions& o,
   md << total;
   std::ofstream checks(dir + "/checks.txt");
   for (const std::string& c : check_lines) checks << c << "\n";
+  md.close();
+  WriteRegressIndex(o, runs, plots);  // index.html: every run's replay, Table I, the figures
   return problems;
 }
 

@@ -96,6 +96,13 @@ constexpr SimOption kSimOptions[] = {
 int Evaluate(const ScenarioConfig& scenario, const ev::RunInfo& info, const std::string& report,
              double wall, bool host_fault);
 
+// --view: the replay of an evaluated run; a replay that cannot be written fails a passed run.
+int FinishWithView(const RunOptions& o, const std::string& report, int code) {
+  if (!o.view) return code;
+  const int view_code = WriteRunReplay(report);
+  return code == runtime::kExitOk ? view_code : code;
+}
+
 int RunScenario(const RunOptions& o) {
   ScenarioConfig scenario;
   RobotConfig config;
@@ -124,7 +131,7 @@ int RunScenario(const RunOptions& o) {
     } catch (const std::exception&) {
       // RunLogs::Load names the missing or broken summary.
     }
-    return Evaluate(scenario, info, report, -1.0, host_fault);
+    return FinishWithView(o, report, Evaluate(scenario, info, report, -1.0, host_fault));
   }
   fs::create_directories(report);
   for (const char* f : kReportFiles) fs::remove(fs::path(report) / f);
@@ -206,7 +213,8 @@ int RunScenario(const RunOptions& o) {
       return runtime::kExitPeerLost;
     }
   }
-  return Evaluate(scenario, info, report, wall, host_code == runtime::kExitPluginFault);
+  return FinishWithView(
+      o, report, Evaluate(scenario, info, report, wall, host_code == runtime::kExitPluginFault));
 }
 
 int Evaluate(const ScenarioConfig& scenario, const ev::RunInfo& info, const std::string& report,
@@ -304,6 +312,8 @@ Command AddRunCommand(CLI::App* parent) {
                 "Physics and controller in one process (skate-inprocess), no DDS");
   app->add_flag("--evaluate", o->evaluate_only,
                 "Run nothing: evaluate the report folder (--report) of an earlier run again");
+  app->add_flag("--view", o->view,
+                "Then write the run's replay page into REPORT/view (skate view)");
   app->add_flag("-q,--quiet", o->quiet, "Only the JSON summary");
   return {app, [o](const std::vector<std::string>& argv) {
             o->command_line = argv;

@@ -38,6 +38,19 @@ int RunView(const ViewOptions& o) {
 
 }  // namespace
 
+int WriteRunReplay(const std::string& report) {
+  view::ReplayOptions replay;
+  replay.report_dir = report;
+  replay.assets_dir = view::DefaultAssetsDir(ExecutableDir());
+  try {
+    std::fprintf(stderr, "skate run: replay %s\n", view::WriteReplay(replay).c_str());
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "skate run: --view: %s\n", e.what());
+    return runtime::kExitBadInput;
+  }
+  return runtime::kExitOk;
+}
+
 Command AddViewCommand(CLI::App* parent) {
   auto o = std::make_shared<ViewOptions>();
   CLI::App* app = parent->add_subcommand(

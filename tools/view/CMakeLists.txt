@@ -28,7 +28,7 @@ endif()
 # skate view --serve.
 pkg_check_modules(HTTPLIB REQUIRED IMPORTED_TARGET cpp-httplib)
 add_library(skate_view STATIC float_encoding.cc replay_scene.cc replay_frames.cc
-            replay_writer.cc replay_server.cc)
+            replay_writer.cc replay_server.cc run_index.cc)
 target_link_libraries(skate_view PUBLIC skate::evaluation skate::sim_physics
                       PRIVATE urdfdom::urdfdom_model PkgConfig::HTTPLIB)
 skate_set_warnings(skate_view)
