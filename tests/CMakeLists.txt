@@ -61,6 +61,7 @@ add_subdirectory(regression)
 add_subdirectory(host)
 add_subdirectory(teleop)
 add_subdirectory(fuzz)
+add_subdirectory(sweep)
 add_subdirectory(browser)  # skate view's replay page in headless Chromium
 
 # The installed SDK: relocatable, find_package(Skate) from an out-of-tree plugin project.

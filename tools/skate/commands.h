@@ -22,6 +22,7 @@ Command AddRegressCommand(CLI::App* parent);
 Command AddSecurityCommand(CLI::App* parent);
 Command AddRobotCommand(CLI::App* parent);
 Command AddViewCommand(CLI::App* parent);  // view_command.cc
+Command AddSweepCommand(CLI::App* parent);
 
 // Checks FILE (robot config, scenario, world or HAL config) and everything it names, without
 // running; prints a summary (check_command.cc).

@@ -15,7 +15,8 @@ int main(int argc, char** argv) {
       skate::tools::AddCheckCommand(&app),   skate::tools::AddPluginsCommand(&app),
       skate::tools::AddRunCommand(&app),     skate::tools::AddRegressCommand(&app),
       skate::teleop::AddTeleopCommand(&app), skate::tools::AddSecurityCommand(&app),
-      skate::tools::AddRobotCommand(&app),   skate::tools::AddViewCommand(&app)};
+      skate::tools::AddRobotCommand(&app),   skate::tools::AddViewCommand(&app),
+      skate::tools::AddSweepCommand(&app)};
   CLI11_PARSE(app, argc, argv);
   const std::vector<std::string> command_line(argv, argv + argc);
   for (const skate::tools::Command& c : commands) {

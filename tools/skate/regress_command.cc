@@ -4,12 +4,6 @@
 // seeds (IMU noise) and ground friction, then a report folder: Table I in Markdown and CSV
 // beside the paper's numbers, the COT bands and ratios checked, and gnuplot figures.
 
-#include <fcntl.h>
-#include <signal.h>
-#include <spawn.h>
-#include <sys/wait.h>
-#include <unistd.h>
-
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -21,6 +15,7 @@
 
 #include "child_process.h"
 #include "commands.h"
+#include "job_pool.h"
 #include "regress_report.h"
 #include "skate/config/scenario_config.h"
 #include "skate/evaluation/provenance.h"
@@ -79,13 +74,10 @@ std::vector<std::string> SimOptionsOf(const RegressRun& run) {
 struct Job {
   RegressRun run;
   std::string scenario_file;
-  pid_t pid{-1};
-  int slot{-1};
-  std::chrono::steady_clock::time_point start;
 };
 
 // One `skate run` of the job; it leases its own DDS domain.
-pid_t SpawnRun(const std::string& self, const Job& job) {
+PoolJob RunOf(const std::string& self, const Job& job) {
   std::vector<std::string> args = {self,
                                    "run",
                                    job.scenario_file,
@@ -98,7 +90,7 @@ pid_t SpawnRun(const std::string& self, const Job& job) {
                                    job.run.report};
   const std::vector<std::string> sim = SimOptionsOf(job.run);
   args.insert(args.end(), sim.begin(), sim.end());
-  return Spawn(args, {job.run.report + "/run.json", job.run.report + "/run.log"});
+  return {args, {job.run.report + "/run.json", job.run.report + "/run.log"}};
 }
 
 void ReadSummary(RegressRun* run) {
@@ -181,64 +173,35 @@ int RunRegress(const RegressOptions& o) {
   const std::string self = ExecutablePath();
   const int jobs =
       o.jobs > 0 ? o.jobs : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
-  std::vector<Job> running;
   std::vector<RegressRun> done;
   const size_t total = pending.size();
   std::fprintf(stderr, "skate regress: %zu runs, %d at a time, report in %s\n", total, jobs,
                o.report.c_str());
-  size_t next = 0;
-  std::vector<bool> slot_busy(static_cast<size_t>(jobs), false);
-  while (next < pending.size() || !running.empty()) {
-    while (next < pending.size() && static_cast<int>(running.size()) < jobs) {
-      Job job = pending[next++];
-      for (int s = 0; s < jobs; ++s) {
-        if (!slot_busy[static_cast<size_t>(s)]) {
-          job.slot = s;
-          slot_busy[static_cast<size_t>(s)] = true;
-          break;
-        }
-      }
-      try {
-        job.pid = SpawnRun(self, job);
-      } catch (const std::exception& e) {
-        std::fprintf(stderr, "skate regress: %s\n", e.what());
-        return 3;
-      }
-      job.start = std::chrono::steady_clock::now();
-      running.push_back(job);
-    }
-    for (size_t i = 0; i < running.size();) {
-      int exit_code = 0;
-      if (!Reap(running[i].pid, &exit_code)) {
-        ++i;
-        continue;
-      }
-      Job job = running[i];
-      running.erase(running.begin() + static_cast<long>(i));
-      slot_busy[static_cast<size_t>(job.slot)] = false;
-      job.run.exit_code = exit_code;
-      job.run.wall =
-          std::chrono::duration<double>(std::chrono::steady_clock::now() - job.start).count();
-      ReadSummary(&job.run);
-      const double elapsed =
-          std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-      // ETA: the runs left at the pace so far (runs finished per second of wall time).
-      const double eta = static_cast<double>(total - done.size() - 1) * elapsed /
-                         static_cast<double>(done.size() + 1);
-      std::fprintf(stderr,
-                   "[%2zu/%zu, %zu running, ETA %.0f s] %-26s trial %d seed %lld yaw %+.0f°%s%s: "
-                   "%s (%.1f s wall)%s%s\n",
-                   done.size() + 1, total, running.size(), eta, job.run.scenario.c_str(),
-                   job.run.trial, job.run.seed, job.run.initial_yaw_deg,
-                   job.run.note.empty() ? "" : ", ", job.run.note.c_str(),
-                   !job.run.have_summary ? "NO SUMMARY"
-                   : job.run.pass        ? "pass"
-                                         : "FAIL",
-                   job.run.wall, job.run.pass || job.run.failed.empty() ? "" : " failed: ",
-                   job.run.pass ? "" : job.run.failed.c_str());
-      done.push_back(job.run);
-    }
-    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  try {
+    RunJobPool(
+        total, jobs, [&](size_t k) { return RunOf(self, pending[k]); },
+        [&](const PoolJobDone& d) {
+          Job& job = pending[d.index];
+          job.run.exit_code = d.exit_code;
+          job.run.wall = d.wall;
+          ReadSummary(&job.run);
+          std::fprintf(
+              stderr,
+              "[%2zu/%zu, %zu running, ETA %.0f s] %-26s trial %d seed %lld yaw %+.0f°%s%s: "
+              "%s (%.1f s wall)%s%s\n",
+              d.finished, total, d.running, d.eta, job.run.scenario.c_str(), job.run.trial,
+              job.run.seed, job.run.initial_yaw_deg, job.run.note.empty() ? "" : ", ",
+              job.run.note.c_str(),
+              !job.run.have_summary ? "NO SUMMARY"
+              : job.run.pass        ? "pass"
+                                    : "FAIL",
+              job.run.wall, job.run.pass || job.run.failed.empty() ? "" : " failed: ",
+              job.run.pass ? "" : job.run.failed.c_str());
+          done.push_back(job.run);
+        });
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "skate regress: %s\n", e.what());
+    return 3;
   }
   std::sort(done.begin(), done.end(), [](const RegressRun& a, const RegressRun& b) {
     return a.scenario != b.scenario ? a.scenario < b.scenario : a.trial < b.trial;

@@ -1,0 +1,56 @@
+#!/usr/bin/env bash
+# sweep_local.sh SKATE SOURCE_DIR OUT MODE
+#   maps:   the friction (5) x payload (3) x 2 seeds sweep, two at a time: sweep.csv, summary.md
+#           and both maps, every map cell agreeing with the CSV; only summaries kept (log level
+#           summary).
+#   shards: the small sweep unsharded and in 3 shards merged: identical CSV (wall-clock columns
+#           excepted) and summary; a bad spec and a bad merge fail with a clear message.
+set -euo pipefail
+skate=$1 src=$2 out=$3 mode=$4
+here=$src/tests/sweep
+rm -rf "$out"
+mkdir -p "$out"
+case $mode in
+maps)
+  timeout 300 "$skate" sweep "$here/friction_payload.xml" -j 2 -o "$out/sweep"
+  python3 "$here/check_sweep.py" maps "$out/sweep"
+  # Log level summary: every run's summary.json kept, no CSV log left.
+  n=$(find "$out/sweep/runs" -name summary.json | wc -l)
+  [[ $n -eq 30 ]] || { echo "FAIL: $n run summaries kept, expected 30"; exit 1; }
+  if find "$out/sweep/runs" -name '*.csv' | grep -q .; then
+    echo "FAIL: CSV logs left at log level summary"; exit 1
+  fi
+  ;;
+shards)
+  timeout 300 "$skate" sweep "$here/small_sweep.xml" -j 2 -o "$out/whole"
+  for i in 0 1 2; do
+    timeout 300 "$skate" sweep "$here/small_sweep.xml" -j 2 --shard "$i/3" -o "$out/shard$i"
+    [[ -f $out/shard$i/done.json ]] || { echo "FAIL: shard $i has no done-marker"; exit 1; }
+    # Only its own jobs (k mod 3 == i).
+    awk -F, -v i="$i" 'NR > 1 && $1 % 3 != i { print "FAIL: job " $1 " in shard " i; bad = 1 }
+                       END { exit bad }' "$out/shard$i/sweep.csv"
+  done
+  # A merge with a shard missing fails, naming it.
+  if "$skate" sweep merge "$out/shard0" "$out/shard2" -o "$out/partial" 2>"$out/partial.err"; then
+    echo "FAIL: a merge without shard 1 succeeded"; exit 1
+  fi
+  grep -q "shard 1 is missing" "$out/partial.err" || { cat "$out/partial.err"; exit 1; }
+  "$skate" sweep merge "$out/shard2" "$out/shard0" "$out/shard1" -o "$out/merged"
+  python3 "$here/check_sweep.py" same "$out/whole" "$out/merged"
+  cmp "$out/whole/maps/success_rate.dat" "$out/merged/maps/success_rate.dat"
+  # Log level none: no run folder left.
+  if find "$out/whole/runs" -mindepth 1 | grep -q .; then echo "FAIL: runs kept at none"; exit 1; fi
+  # A bad spec: file, line and what was expected.
+  bad=$out/bad.xml
+  printf '<skate_sweep name="x" format="1">\n  <scenario file="%s"/>\n  <parameter name="gravity" values="1"/>\n</skate_sweep>\n' "$here/short_skate.xml" >"$bad"
+  if "$skate" sweep "$bad" -o "$out/bad" 2>"$out/bad.err"; then echo "FAIL: bad spec ran"; exit 1; fi
+  grep -q "bad.xml:3: unknown parameter 'gravity'" "$out/bad.err" || { cat "$out/bad.err"; exit 1; }
+  ;;
+k8s)
+  "$skate" sweep "$here/small_sweep.xml" --k8s --shards 3 -j 1 -o "$out/k8s_sweep" >/dev/null
+  python3 "$here/check_sweep.py" k8s "$out/k8s_sweep/k8s/sweep.json" 3
+  ;;
+*)
+  echo "unknown mode $mode"; exit 2 ;;
+esac
+echo "sweep_local $mode: ok"
