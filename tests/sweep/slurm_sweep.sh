@@ -93,6 +93,9 @@ done
 cat "$out/submit.json"
 merge_job=$(jq -r .merge_job "$out/submit.json")
 array_job=$(jq -r .array_job "$out/submit.json")
+# One task per shard, at most 2 at a time (the %M throttle).
+[[ $(jq -r .array "$out/cluster/slurm/jobs.json") == "--array=0-1%2" ]] ||
+  fail "submitted with $(jq -r .array "$out/cluster/slurm/jobs.json"), expected --array=0-1%2"
 for _ in $(seq 240); do
   [[ -f $out/cluster/done.json ]] && ! squeue -h -j "$merge_job" 2>/dev/null | grep -q . && break
   sleep 1

@@ -107,6 +107,7 @@ int SubmitSlurm(const ClusterOptions& o) {
   json j = {{"scheduler", "slurm"},
             {"array_job", array_id},
             {"merge_job", merge_id},
+            {"array", array},
             {"shards", o.shards}};
   std::ofstream(dir + "/jobs.json") << j.dump(2) << "\n";
   std::printf("{\"array_job\": \"%s\", \"merge_job\": \"%s\", \"shards\": %d}\n", array_id.c_str(),
