@@ -134,7 +134,7 @@ Json ExportFrames(const FrameSources& s) {
   const double t0 = gt.At(0, c_time);
   const double t_end = gt.At(gt.rows() - 1, c_time);
   const long frames = static_cast<long>(std::floor((t_end - t0) * s.rate_hz + 1e-9)) + 1;
-  std::vector<float> times, body_poses, foot_poses, contacts;
+  std::vector<float> times, body_poses, foot_poses, contacts, velocities;
   RobotData data = model.MakeData();
   Eigen::VectorXd q(model.num_joints());
   double path = 0.0;
@@ -167,6 +167,15 @@ Json ExportFrames(const FrameSources& s) {
     // Plots.
     const size_t re = est_rows.At(t), rp = plan_rows.At(t), rd = der_rows.At(t);
     const Eigen::Vector3d v = gt.Vector3(r, c_v), v_est = est.Vector3(re, e_v);
+    // The command is in the control frame C (x: the heading on the terrain): drawn in I about
+    // the torso's true heading, level.
+    const Eigen::Vector3d x_B = X_IB.linear().col(0);
+    const double heading = std::atan2(x_B.y(), x_B.x());
+    const Eigen::Vector3d v_cmd = Eigen::AngleAxisd(heading, Eigen::Vector3d::UnitZ()) *
+                                  Eigen::Vector3d(plan.At(rp, p_vf), plan.At(rp, p_vl), 0.0);
+    for (double value : {v_cmd.x(), v_cmd.y(), v_cmd.z(), v_est.x(), v_est.y(), v_est.z()}) {
+      velocities.push_back(static_cast<float>(value));
+    }
     auto push = [](Series& series, double value) {
       series.values.push_back(std::isfinite(value) ? static_cast<float>(value) : kUndefined);
     };
@@ -197,6 +206,7 @@ Json ExportFrames(const FrameSources& s) {
           {"body_poses", Base64Float32(body_poses)},
           {"foot_poses", Base64Float32(foot_poses)},
           {"contacts", Base64Float32(contacts)},
+          {"velocities", Base64Float32(velocities)},
           {"plots", ToJson(plots)}};
 }
 

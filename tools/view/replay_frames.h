@@ -1,8 +1,9 @@
 #pragma once
 // The moving part of a replay, resampled from a run's logs to the page's frame rate: every
 // body's pose (forward kinematics of the ground truth's torso pose and joint angles), every
-// foot's, every leg's contact (point, force, kind), and the plots' series, as data.js carries
-// them (base64 float32, web/src/frames.js and plots.js read them).
+// foot's, every leg's contact (point, force, kind), the commanded and estimated velocity, and
+// the plots' series, as data.js carries them (base64 float32, web/src/frames.js and plots.js
+// read them).
 
 #include "skate/evaluation/json_file.h"
 #include "skate/evaluation/log_table.h"
@@ -20,7 +21,8 @@ struct FrameSources {
   double rate_hz{50.0};                          // frames per second of robot time
 };
 
-// {rate_hz, time, body_poses, foot_poses, contacts, plots}. Throws std::runtime_error naming the
+// {rate_hz, time, body_poses, foot_poses, contacts, velocities (commanded and estimated, in
+// I), plots}. Throws std::runtime_error naming the
 // log when it has no rows.
 evaluation::Json ExportFrames(const FrameSources& sources);
 

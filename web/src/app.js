@@ -89,6 +89,7 @@ function main() {
   const speedSelect = document.getElementById('speed');
   const followBox = document.getElementById('follow');
   const forcesBox = document.getElementById('forces');
+  const velocitiesBox = document.getElementById('velocities');
   let time = Number(params.get('t') || frames.t0);
   let playing = !fixed && params.get('play') !== '0';
   if (params.get('speed')) speedSelect.value = params.get('speed');
@@ -100,7 +101,7 @@ function main() {
 
   function draw() {
     const k = frames.index(time);
-    robot.pose(frames, k, forcesBox.checked);
+    robot.pose(frames, k, forcesBox.checked, velocitiesBox.checked);
     const torso = frames.torsoPosition(k);
     if (followBox.checked && lastTorso) {
       // The camera keeps its offset from the torso; orbiting still works around it.
@@ -127,6 +128,7 @@ function main() {
   });
   playButton.textContent = playing ? 'pause' : 'play';
   forcesBox.addEventListener('change', draw);
+  velocitiesBox.addEventListener('change', draw);
   controls.addEventListener('change', () => renderer.render(scene, camera));
   window.addEventListener('resize', () => {
     renderer.setSize(viewport.clientWidth, viewport.clientHeight);

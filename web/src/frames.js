@@ -20,6 +20,7 @@ export class Frames {
     this.bodyPoses = decodeFloat32(data.body_poses);
     this.footPoses = decodeFloat32(data.foot_poses);
     this.contacts = decodeFloat32(data.contacts);
+    this.velocities = decodeFloat32(data.velocities);
     const expect = (array, per, what) => {
       if (array.length !== this.count * per) {
         throw new Error(`data.js: ${what} has ${array.length} values, expected ${this.count * per}`);
@@ -28,6 +29,7 @@ export class Frames {
     expect(this.bodyPoses, 7 * this.numBodies, 'body_poses');
     expect(this.footPoses, 7 * this.numLegs, 'foot_poses');
     expect(this.contacts, 7 * this.numLegs, 'contacts');
+    expect(this.velocities, 6, 'velocities');
   }
   // The frame nearest to time t (frames are evenly spaced from t0).
   index(t) {
@@ -57,6 +59,11 @@ export class Frames {
       force: new THREE.Vector3(a[o + 3], a[o + 4], a[o + 5]),
       kind: a[o + 6],
     };
+  }
+  // The commanded and the estimated velocity of the torso in I, m/s.
+  velocity(k, which, out) {
+    const o = k * 6 + (which === 'estimated' ? 3 : 0);
+    return out.set(this.velocities[o], this.velocities[o + 1], this.velocities[o + 2]);
   }
   torsoPosition(k) {
     const o = k * this.numBodies * 7;

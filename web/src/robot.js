@@ -74,8 +74,18 @@ export function buildRobot(data, options) {
     group.add(a);
     return a;
   });
+  // The commanded (black) and estimated (purple) torso velocity, from above the torso.
+  const velocityArrows = {commanded: 0x212121, estimated: 0x8e24aa};
+  for (const which of Object.keys(velocityArrows)) {
+    const a = new THREE.ArrowHelper(new THREE.Vector3(1, 0, 0), new THREE.Vector3(), 0.1,
+                                    velocityArrows[which], 0.06, 0.04);
+    a.visible = false;
+    group.add(a);
+    velocityArrows[which] = a;
+  }
   const direction = new THREE.Vector3();
-  function pose(frames, k, showForces) {
+  const velocity = new THREE.Vector3();
+  function pose(frames, k, showForces, showVelocities) {
     bodies.forEach((g, b) => frames.bodyPose(k, b, g.position, g.quaternion));
     feet.forEach((g, leg) => frames.footPose(k, leg, g.position, g.quaternion));
     arrows.forEach((arrow, leg) => {
@@ -89,6 +99,16 @@ export function buildRobot(data, options) {
       arrow.setLength(magnitude / kNewtonsPerMetre, 0.04, 0.025);
       arrow.setColor(kForceColours[c.kind] || 0x000000);
     });
+    const torso = frames.torsoPosition(k);
+    for (const [which, arrow] of Object.entries(velocityArrows)) {
+      frames.velocity(k, which, velocity);
+      const speed = velocity.length();
+      arrow.visible = showVelocities && speed > 0.02;
+      if (!arrow.visible) continue;
+      arrow.position.copy(torso).add(new THREE.Vector3(0, 0, 0.35));
+      arrow.setDirection(velocity.divideScalar(speed));
+      arrow.setLength(Math.max(0.1, speed), 0.06, 0.04);  // 1 m per m/s
+    }
   }
   return {group, pose};
 }
