@@ -68,7 +68,7 @@ struct TeleopSpec {
   double auto_start_speed{0.05};    // m/s: |forward| above this starts skating (from stand)
   double auto_stop_speed{0.02};     // m/s: below this (and no yaw) counts as idle
   double auto_turn_yaw_rate{0.05};  // rad/s: |yaw rate| above this is a turn, not idle
-  double auto_idle_time{1.0};       // s of robot time idle before returning to stand
+  double auto_idle_time{0.5};       // s of robot time idle before returning to stand
   int line{0};                      // of <teleop>, 0 when absent
 };
 
