@@ -30,10 +30,13 @@ namespace fs = std::filesystem;
 // The conditions of trial k (1-based) of a Table I gait: trial 1 is the scenario as written;
 // later trials scale every contact's friction (±10 %, ±5 %), turn the robot at t = 0 (±2°, ±1°)
 // and give the simulated robot what the controller's model does not know: link masses ±5 %, or
-// a 2.5 kg payload on the torso ahead of its centre. (Open finding, issue 15: the same payload at
-// or behind the centre, 2.0-2.5 kg, makes wheels_straight's hind claws touch outside the push,
-// 1.4-4.6 % of the glide, and the robot overshoot the commanded speed, 0.45 against 0.35 m/s;
-// trial 5 varies the link masses instead until the controller copes with it.)
+// a 2.5 kg payload on the torso ahead of its centre. (Measured limit, not a tuning gap: at or
+// behind the centre the same payload fails wheels_straight, hind claws touching outside the
+// push 1.8-4.5 % of the glide. During a hind swing the other hind knee holds the torso at its
+// 40 N·m effort limit: 25 % of those ticks without payload, 81 % with this trial's, 91 % with
+// it at the centre, 100 % behind; the QP has no freedom left with three gliding contacts, the
+// torso sags and pitches up, and the swinging skate's toe claw meets the ground. Trial 5
+// varies the link masses instead.)
 struct TrialConditions {
   double friction_scale;
   double initial_yaw_deg;
