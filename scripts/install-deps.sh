@@ -3,19 +3,23 @@
 # Idempotent: when every package is present it only checks (well under a second) and exits.
 set -euo pipefail
 
-# The replay page's JavaScript (three.js, uPlot, esbuild, puppeteer-core; docs/view.md) from npm,
-# exactly as web/package-lock.json pins it: npm ci when web/node_modules is missing or older than
-# the lockfile. puppeteer-core never downloads a browser (the tests drive Debian's chromium).
+# JavaScript from npm, exactly as each committed lockfile pins it: the replay page's (three.js,
+# uPlot, esbuild, puppeteer-core; web/, docs/view.md) and the upstream ROS 2 message
+# definitions the IDL is checked against (tests/ros2_msgdefs/, docs/ros2.md). npm ci when a
+# folder's node_modules is missing or older than its lockfile. puppeteer-core never downloads a
+# browser (the tests drive Debian's chromium).
 install_web_deps() {
-  local web
-  web="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)/web"
-  if [[ -d "$web/node_modules" && ! "$web/package-lock.json" -nt "$web/node_modules" ]]; then
-    return 0
-  fi
-  command -v npm > /dev/null || { echo "install-deps: npm is missing (Node.js 18+)" >&2; return 1; }
-  echo "install-deps: npm ci in $web" >&2
-  (cd "$web" && PUPPETEER_SKIP_DOWNLOAD=1 npm ci --no-audit --no-fund --loglevel=error)
-  touch "$web/node_modules"
+  local top dir
+  top="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+  for dir in "$top/web" "$top/tests/ros2_msgdefs"; do
+    if [[ -d "$dir/node_modules" && ! "$dir/package-lock.json" -nt "$dir/node_modules" ]]; then
+      continue
+    fi
+    command -v npm > /dev/null || { echo "install-deps: npm is missing (Node.js 18+)" >&2; return 1; }
+    echo "install-deps: npm ci in $dir" >&2
+    (cd "$dir" && PUPPETEER_SKIP_DOWNLOAD=1 npm ci --no-audit --no-fund --loglevel=error)
+    touch "$dir/node_modules"
+  done
 }
 
 packages=(
@@ -26,6 +30,8 @@ packages=(
   libxml2-utils gnuplot-nox clang-14 libclang-rt-14-dev clang-format openssl iproute2
   nlohmann-json3-dev jq
   libcpp-httplib-dev
+  slurm-wlm munge
+  chromium
 )
 
 missing=()
