@@ -8,9 +8,9 @@
 #include <fastdds/dds/subscriber/SampleInfo.hpp>
 
 #include "participant_impl.h"
+#include "ros2_msgsPubSubTypes.h"
 #include "skate/transport/mapping.h"
 #include "skate_msgsPubSubTypes.h"
-#include "ros2_msgsPubSubTypes.h"
 #include "twistPubSubTypes.h"
 
 namespace skate::transport {
