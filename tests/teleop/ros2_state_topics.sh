@@ -25,6 +25,7 @@ sleep 1
   --report "$work/sim" --quiet 2>"$work/sim.err" &
 sim=$!
 pids+=("$sim")
+wait_robot_time "$work/host.err" 1.00 30  # drive only once the robot runs
 timeout 60 "$subscriber" --domain "$domain" --seconds 14 --odom-csv "$work/odom.csv" >"$work/sub.out" &
 sub=$!
 pids+=("$sub")

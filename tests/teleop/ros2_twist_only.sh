@@ -18,7 +18,7 @@ set -euo pipefail
 bin=$1 source_dir=$2 publisher=$3 domain=$4
 work=$(mktemp -d /tmp/skate-ros2-twist.XXXXXX)
 source "$source_dir/tests/teleop/teleop_common.sh"
-cleanup() { kill_all; rm -rf "$work"; }
+cleanup() { kill_all; [[ -n ${KEEP:-} ]] || rm -rf "$work"; }
 trap cleanup EXIT
 robot=$source_dir/configs/robots/anymal_b_wheels.xml
 
@@ -36,6 +36,9 @@ start_robot() {
     --report "$out/sim" --quiet 2>"$out/sim.err" &
   sim=$!
   pids+=("$sim")
+  # Drive only once the robot runs: the host ticks on the simulator's sensors, and a simulator
+  # that starts late (a fresh machine) would otherwise see the Twists come and go before it.
+  wait_robot_time "$out/host.err" 1.00 30
 }
 finish_robot() {
   local out=$work/$1 status=0

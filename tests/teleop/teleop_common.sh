@@ -52,3 +52,20 @@ stop_window() {
       printf "%.3f %.3f\n", t0, t1
     }' "$1"
 }
+
+# wait_robot_time HOST_ERR T SECONDS: until skate-host's progress on HOST_ERR reached robot time
+# T (its "skate-host: t   T s" line; a line per second of robot time), at most SECONDS of wall
+# time; fails the test after that.
+wait_robot_time() {
+  local file=$1 t=$2 deadline=$((SECONDS + $3))
+  local pattern
+  pattern=$(printf 'skate-host: t %6.2f s' "$t")
+  until grep -qF "$pattern" "$file" 2>/dev/null; do
+    if ((SECONDS >= deadline)); then
+      echo "the robot did not reach t = $t s within $3 s"
+      cat "$file"
+      return 1
+    fi
+    sleep 0.2
+  done
+}

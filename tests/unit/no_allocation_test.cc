@@ -154,8 +154,10 @@ void CheckControlLoopAllocatesNothing(const std::string& config_file, JointMode 
   scenario.commands.push_back({0.25, skate, 0});
   runtime::ScriptedOperator op(scenario, config.control_hz);
   FeedbackRobotLink link(*robot.model, config.control_hz, 10, steps);
+  // Each test its own folder: ctest runs them side by side.
   const std::string report = std::string(SKATE_BINARY_DIR) + "/report/no_allocation" +
-                             std::filesystem::path(config_file).stem().string();
+                             std::filesystem::path(config_file).stem().string() +
+                             (ros2 ? "_ros2" : "");
   std::vector<std::string> joints, legs;
   for (const auto& j : robot.model->joints()) joints.push_back(j.name);
   for (const auto& l : robot.model->legs()) legs.push_back(l.name);

@@ -170,8 +170,15 @@ class SkatingPlanner final : public MotionPlanner {
     // error: the push, not a virtual force, propels the robot).
     const Eigen::Vector3d p_IB_I = state.p_IB_I;
     // A yaw rate while standing turns by stepping; while skating it yaws the torso.
+    // A cycle's rotation is timed by the yaw rate at its start, so it starts once the commanded
+    // rate has settled (unchanged since the last tick): a live operator's rate ramps up at the
+    // host's bounded yaw acceleration, and a cycle started on the ramp's first 0.0025 rad/s
+    // would take two minutes to rotate its 0.3 rad.
+    const bool yaw_settled = yaw_rate == last_yaw_rate_;
+    last_yaw_rate_ = yaw_rate;
     if (!step_turn_.active() && command.mode == SkateMode::kStand && gait_start_ < 0.0 &&
-        std::abs(yaw_rate) > kMinStepTurnRate && t - lateral_start_ >= lateral_.duration()) {
+        std::abs(yaw_rate) > kMinStepTurnRate && yaw_settled &&
+        t - lateral_start_ >= lateral_.duration()) {
       step_turn_.Start(t, yaw_rate);
     }
     double turn_rate = skating ? yaw_rate : 0.0;
@@ -321,6 +328,7 @@ class SkatingPlanner final : public MotionPlanner {
     current_ = GaitPoint{};
     current_.half_cycle_index = -3;
     gait_start_ = -1.0;
+    last_yaw_rate_ = 0.0;
     segment_start_ = state.time;
     active_leg_ = -1;
     next_pusher_ = -1;
@@ -446,6 +454,7 @@ class SkatingPlanner final : public MotionPlanner {
   double gait_start_{-1.0};
   double segment_start_{0.0};
   double lateral_start_{0.0};
+  double last_yaw_rate_{0.0};  // rad/s, the command of the previous tick
   double gait_y0_{0.0};
   SplinePoint y_now_;
   GaitPoint current_;
