@@ -25,9 +25,6 @@
 #include <string>
 #include <thread>
 
-#include <fastdds/rtps/common/Locator.h>
-#include <fastdds/rtps/transport/UDPv4TransportDescriptor.h>
-#include <fastrtps/utils/IPLocator.h>
 #include <fastdds/dds/domain/DomainParticipant.hpp>
 #include <fastdds/dds/domain/DomainParticipantFactory.hpp>
 #include <fastdds/dds/publisher/DataWriter.hpp>
@@ -35,11 +32,11 @@
 #include <fastdds/dds/topic/Topic.hpp>
 #include <fastdds/dds/topic/TypeSupport.hpp>
 
+#include "loopback_participant.h"
 #include "ros2_msgsPubSubTypes.h"
 #include "twistPubSubTypes.h"
 
 namespace fdds = eprosima::fastdds::dds;
-using eprosima::fastrtps::rtps::Locator_t;
 
 namespace {
 
@@ -92,18 +89,8 @@ int main(int argc, char** argv) {
     return 2;
   }
   auto* factory = fdds::DomainParticipantFactory::get_instance();
-  fdds::DomainParticipantQos pqos = fdds::PARTICIPANT_QOS_DEFAULT;
-  pqos.name("ros2_twist_publisher");
-  auto udp = std::make_shared<eprosima::fastdds::rtps::UDPv4TransportDescriptor>();
-  udp->interfaceWhiteList.push_back("127.0.0.1");
-  udp->maxInitialPeersRange = 32;
-  pqos.transport().user_transports.push_back(udp);
-  pqos.transport().use_builtin_transports = false;
-  Locator_t loopback;
-  eprosima::fastrtps::rtps::IPLocator::setIPv4(loopback, 127, 0, 0, 1);
-  pqos.wire_protocol().builtin.initialPeersList.push_back(loopback);
-  pqos.wire_protocol().builtin.metatrafficUnicastLocatorList.push_back(loopback);
-  fdds::DomainParticipant* participant = factory->create_participant(a.domain, pqos);
+  fdds::DomainParticipant* participant =
+      skate::test::MakeLoopbackParticipant(a.domain, "ros2_twist_publisher");
   if (participant == nullptr) return 1;
   fdds::TypeSupport type(new geometry_msgs::msg::dds_::Twist_PubSubType());
   type.register_type(participant);
