@@ -22,6 +22,10 @@
     <param name="claw_detection" value="geometry"/>
     <param name="imu_yaw_noise" value="0.01"/>
   </estimator>
-  <planner class="skate::SkatingPlanner"/>
+  <planner class="skate::SkatingPlanner">
+    <!-- The blades' picks are at their toes: skating forward the hind picks brake; skating
+         backward there is none to brake on, and the robot glides to a stop. -->
+    <param name="backward_brake" value="off"/>
+  </planner>
   <controller class="skate::VmcController"/>
 </skate_robot>

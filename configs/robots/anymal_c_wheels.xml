@@ -33,6 +33,9 @@
     <param name="claw_detection" value="force_and_geometry"/>
   </estimator>
   <planner class="skate::SkatingPlanner">
+    <!-- Claws at the toes only: skating forward the hind toe claws brake; skating backward
+         there is no heel claw to brake on, and the robot coasts to a stop. -->
+    <param name="backward_brake" value="off"/>
     <!-- The heavier torso's COM sits slightly right of B: a wider lean keeps it toward the
          pushing leg at every push start. -->
     <param name="lean" value="0.045"/>

@@ -36,3 +36,10 @@ skate_add_test(skating_adaptation_test LABEL unit SOURCES skating_adaptation_tes
                LIBS skate::sim_physics skate_robot_init)
 add_dependencies(skating_adaptation_test skate_skates skate_estimators skate_planners
                  skate_controllers skate_ekf skate_skating_planner skate_vmc)
+
+# The skating planner's brake, ticked on its own (stages, speeds, parking, release, no
+# allocation) and its configuration.
+skate_add_test(claw_brake_test LABEL unit
+  SOURCES claw_brake_test.cc ../support/allocation_counter.cc LIBS skate::sim_physics)
+add_dependencies(claw_brake_test skate_skates skate_estimators skate_planners skate_controllers
+                 skate_ekf skate_skating_planner skate_vmc)

@@ -182,8 +182,12 @@ class EkfEstimator final : public StateEstimator {
       // On skates a contact is free along its glide — unless it is a push whose claw has bitten
       // (it pushes along the glide): a rolling wheel must not be taken for a planted claw.
       const Eigen::Vector3d s_I = cf.R_IT.col(0);
-      const bool claw_bitten =
-          claw_down && (!claw_force_needed_ || std::abs(force_I_[i].dot(s_I)) > claw_force_);
+      // A claw the plan holds at rest in B at the end of its push (a parked brake, claw_brake.h)
+      // carries no force along the glide, yet static friction holds it: planted by geometry.
+      const bool held = phase == LegPhase::kPush && !plan.legs.empty() &&
+                        plan.legs[i].phase_progress >= 1.0 && plan.legs[i].v_BWi_C.isZero();
+      const bool claw_bitten = claw_down && (!claw_force_needed_ || held ||
+                                             std::abs(force_I_[i].dot(s_I)) > claw_force_);
       // The claw touching down or lifting: the contact moves to another point of the foot.
       claw_changed_[i] = claw_geometry_ && claw_down != claw_down_[i];
       claw_down_[i] = claw_down;

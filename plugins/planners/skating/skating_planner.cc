@@ -5,15 +5,17 @@
 // claw back along the glide over the push time; the swing returns the leg to nominal on a
 // quintic; speed from the operator command sets the push length; small turns by yawing the
 // torso while gliding, large ones (mode stand with a yaw rate) by stepping the skates around
-// (step_turn.h).
+// (step_turn.h); asked to stand while rolling, it stops on the claws (claw_brake.h).
 
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 
+#include "claw_brake.h"
 #include "skate/config/parameter_reader.h"
 #include "skate/math/quintic_spline.h"
 #include "skate/model/robot_model.h"
@@ -135,6 +137,8 @@ class SkatingPlanner final : public MotionPlanner {
       }
     }
 
+    ConfigureBrake(context, -lowest - height_);
+
     front_x_ = 0.5 * (nominal_p_BWi_[front_[0]].x() + nominal_p_BWi_[front_[1]].x());
     hind_x_ = 0.5 * (nominal_p_BWi_[hind_[0]].x() + nominal_p_BWi_[hind_[1]].x());
 
@@ -176,9 +180,16 @@ class SkatingPlanner final : public MotionPlanner {
     // would take two minutes to rotate its 0.3 rad.
     const bool yaw_settled = yaw_rate == last_yaw_rate_;
     last_yaw_rate_ = yaw_rate;
-    if (!step_turn_.active() && command.mode == SkateMode::kStand && gait_start_ < 0.0 &&
-        std::abs(yaw_rate) > kMinStepTurnRate && yaw_settled &&
-        t - lateral_start_ >= lateral_.duration()) {
+    const bool turn_requested =
+        command.mode == SkateMode::kStand && std::abs(yaw_rate) > kMinStepTurnRate;
+    // Asked to move: parked or braking claws glide back to the stance first.
+    if ((skating || turn_requested) && brake_.engaged()) {
+      const double x_rolling[2] = {ContactFromTorso(state, brake_.leg(0), LegPhase::kStance).x(),
+                                   ContactFromTorso(state, brake_.leg(1), LegPhase::kStance).x()};
+      brake_.Release(t, x_rolling);
+    }
+    if (!step_turn_.active() && turn_requested && gait_start_ < 0.0 && brake_.idle() &&
+        yaw_settled && t - lateral_start_ >= lateral_.duration()) {
       step_turn_.Start(t, yaw_rate);
     }
     double turn_rate = skating ? yaw_rate : 0.0;
@@ -206,7 +217,7 @@ class SkatingPlanner final : public MotionPlanner {
       lateral_ = QuinticSegment(y_now_, {0.0, 0.0, 0.0}, 1.0);
       lateral_start_ = t;
     }
-    if (skating && gait_start_ < 0.0 && !step_turn_.active()) {
+    if (skating && gait_start_ < 0.0 && !step_turn_.active() && brake_.idle()) {
       gait_start_ = t;
       gait_y0_ = y_now_.x;
     }
@@ -223,6 +234,31 @@ class SkatingPlanner final : public MotionPlanner {
     if (new_segment) BeginSegment(g, v_cmd, v_along, backward, state);
     current_ = g;
     const double ts = t - segment_start_;
+    // Standing, still rolling: brake (not while a stepping turn moves the skates).
+    const double v_heading = h_I.dot(state.v_IB_I);
+    if (skating || turn_requested || std::abs(v_heading) <= brake_.params().speed) {
+      brake_refused_ = false;
+    }
+    if (brake_enabled_ && !brake_refused_ && !skating && gait_start_ < 0.0 &&
+        !step_turn_.active() && brake_.idle() && std::abs(v_heading) > brake_.params().speed &&
+        brake_.Available(v_heading < 0.0)) {
+      brake_.Engage(t, v_heading, last_x_);
+    }
+    const ClawBrake::Event event = brake_.Advance(t, std::abs(v_heading));
+    if (event == ClawBrake::Event::kStroke &&
+        (ClawHeight(state, brake_.leg(0)) > kClawDownHeight ||
+         ClawHeight(state, brake_.leg(1)) > kClawDownHeight)) {
+      // A claw that did not reach the ground (the posture of a turn, a lean) would leave the
+      // robot pivoting on the other one: no stroke, the robot coasts (claw_brake.h).
+      const double x_rolling[2] = {ContactFromTorso(state, brake_.leg(0), LegPhase::kStance).x(),
+                                   ContactFromTorso(state, brake_.leg(1), LegPhase::kStance).x()};
+      brake_.Coast(t, x_rolling);
+      brake_refused_ = true;
+    } else if (event != ClawBrake::Event::kNone) {
+      for (int k = 0; k < 2; ++k) {
+        brake_.ClawAt(k, ContactFromTorso(state, brake_.leg(k), LegPhase::kPush).x());
+      }
+    }
 
     // Torso: lateral lean on quintics, constant height along the terrain normal.
     const SplinePoint y =
@@ -273,6 +309,10 @@ class SkatingPlanner final : public MotionPlanner {
       leg.p_BWi_C.x() = x.x;
       leg.v_BWi_C.x() = x.v;
     }
+    for (int i = 0; i < 4; ++i) {
+      LegReference& leg = plan->legs[i];
+      brake_.Leg(t, i, &leg.p_BWi_C.x(), &leg.v_BWi_C.x(), &leg.phase, &leg.phase_progress);
+    }
     if (active_leg_ >= 0) {
       LegReference& leg = plan->legs[active_leg_];
       leg.phase_progress = std::clamp(ts / g.segment_duration, 0.0, 1.0);
@@ -295,12 +335,14 @@ class SkatingPlanner final : public MotionPlanner {
         leg.v_BWi_C.y() = sy.v;
       }
     }
+    for (int i = 0; i < 4; ++i) last_x_[i] = plan->legs[i].p_BWi_C.x();
     return UpdateStatus::Ok();
   }
 
  private:
-  // Where leg i's swing point (the skate's rolling part's contact) is now, from B, in C.
-  Eigen::Vector3d MeasuredSwingPoint(const RobotState& state, int i) {
+  // Where leg i's contact point in `phase` (the rolling part's in a swing, the claw's in a
+  // push) is now, from B, in C.
+  Eigen::Vector3d MeasuredContact(const RobotState& state, int i, LegPhase phase) {
     const Eigen::Matrix3d R_IB = state.q_IB.toRotationMatrix();
     Eigen::Isometry3d X_IB = Eigen::Isometry3d::Identity();
     X_IB.linear() = R_IB;  // B at the origin: positions are from B
@@ -308,9 +350,29 @@ class SkatingPlanner final : public MotionPlanner {
     const Eigen::Isometry3d X_IF = model_->FramePose(data_, model_->legs()[i].foot_frame);
     TerrainPlane through_b = state.terrain;
     through_b.offset = 0.0;
-    const Eigen::Vector3d p_BWi_I =
-        skate_->ComputeContact(X_IF, R_IB, through_b, LegPhase::kSwing).p_IWi_I;
+    const Eigen::Vector3d p_BWi_I = skate_->ComputeContact(X_IF, R_IB, through_b, phase).p_IWi_I;
     return state.R_IC.transpose() * p_BWi_I;
+  }
+
+  // Where leg i's contact point in `phase` is now relative to B, in C, on the terrain under
+  // the robot: the point the controller's spring-damper holds (vmc_controller.cc).
+  Eigen::Vector3d ContactFromTorso(const RobotState& state, int i, LegPhase phase) {
+    Eigen::Isometry3d X_IB = Eigen::Isometry3d::Identity();
+    X_IB.linear() = state.q_IB.toRotationMatrix();
+    X_IB.translation() = state.p_IB_I;
+    model_->UpdateKinematics(X_IB, state.q, &data_);
+    const Eigen::Isometry3d X_IF = model_->FramePose(data_, model_->legs()[i].foot_frame);
+    const Eigen::Vector3d p_IWi_I =
+        skate_->ComputeContact(X_IF, X_IB.linear(), state.terrain, phase).p_IWi_I;
+    return state.R_IC.transpose() * (p_IWi_I - state.p_IB_I);
+  }
+
+  // How far leg i's claw is above the ground its rolling part stands on (m, along the terrain
+  // normal): the estimator's test of a claw down (ekf_estimator.cc, claw_detection geometry).
+  double ClawHeight(const RobotState& state, int i) {
+    const Eigen::Vector3d claw = ContactFromTorso(state, i, LegPhase::kPush);
+    const Eigen::Vector3d rolling = ContactFromTorso(state, i, LegPhase::kStance);
+    return state.terrain.n_I.dot(state.R_IC * (claw - rolling));
   }
 
   static Eigen::Vector3d HeadingOnTerrain(double heading, const Eigen::Vector3d& n_I) {
@@ -333,6 +395,9 @@ class SkatingPlanner final : public MotionPlanner {
     active_leg_ = -1;
     next_pusher_ = -1;
     step_turn_.Reset();
+    brake_.Reset();
+    brake_refused_ = false;
+    for (int i = 0; i < 4; ++i) last_x_[i] = nominal_p_BWi_[i].x();
     initialized_ = true;
   }
 
@@ -350,6 +415,70 @@ class SkatingPlanner final : public MotionPlanner {
     const int k = static_cast<int>((t - first) / T);
     const double from = k % 2 == 0 ? lean_ : -lean_;  // side 0 (left, +y) pushes first
     return QuinticSegment({from, 0.0, 0.0}, {-from, 0.0, 0.0}, T).Evaluate(t - first - k * T);
+  }
+
+  // The brake (claw_brake.h): where each braking skate's claw meets the ground, for a torso
+  // `lowered` below the nominal stance.
+  void ConfigureBrake(const PluginContext& context, double lowered) {
+    const ParameterReader& p = *context.params;
+    // brake: skating forward, on the hind skates' claws; backward_brake: skating backward, on
+    // the front skates'. "claws": stop on them (refused if they cannot meet the ground); "off":
+    // coast to a stop; "auto" (the default): claws if they meet the ground, else coasting, said
+    // once at configure (many skates have claws only where the hind legs push, at the toe).
+    const std::string choice[2] = {p.GetChoice("brake", "auto", {"claws", "off", "auto"}),
+                                   p.GetChoice("backward_brake", "auto", {"claws", "off", "auto"})};
+    ClawBrakeParams b;
+    b.speed = p.GetDouble("brake_speed", b.speed, 0.0, 5.0, "m/s");
+    b.deceleration = p.GetDouble("brake_deceleration", b.deceleration, 0.05, 20.0, "m/s²");
+    b.length_max = p.GetDouble("brake_length_max", push_length_max_, 0.0, 0.6, "m");
+    b.preposition = p.GetDouble("brake_preposition_duration", b.preposition, 0.05, 5.0, "s");
+    b.preposition_max =
+        p.GetDouble("brake_preposition_duration_max", b.preposition_max, b.preposition, 10.0, "s");
+    b.release = p.GetDouble("brake_release_duration", b.release, 0.05, 5.0, "s");
+    b.stop_speed = p.GetDouble("brake_stop_speed", b.stop_speed, 0.0, 1.0, "m/s");
+    double offset[2][4];
+    double x0[4];
+    for (int i = 0; i < 4; ++i) {
+      x0[i] = nominal_p_BWi_[i].x();
+      offset[0][i] = offset[1][i] = std::numeric_limits<double>::quiet_NaN();
+    }
+    for (int backward = 0; backward < 2; ++backward) {
+      if (choice[backward] == "off") continue;
+      const char* name = backward ? "backward_brake" : "brake";
+      const double direction = backward ? 1.0 : -1.0;
+      double found[4];
+      bool all = true;
+      for (int leg : backward ? front_ : hind_) {
+        // Down to the ground (no clearance): on the shipped skates the claw barely gets lower
+        // with more travel (a skate pitched further lifts it again), so this is where it bites.
+        const double d = ClawTouchOffset(*context.model, *context.skate, leg, direction, lowered,
+                                         0.0, kMaxPushStartTravel);
+        if (!std::isfinite(d)) {
+          char what[320];
+          std::snprintf(what, sizeof(what),
+                        "claws: the claw of leg %s does not meet the ground within %.2f m of "
+                        "travel %s from its nominal stance, or the leg cannot reach that far, so "
+                        "skating %s the robot cannot brake on its claws",
+                        context.model->legs()[leg].name.c_str(), kMaxPushStartTravel,
+                        backward ? "forward" : "backward", backward ? "backward" : "forward");
+          if (choice[backward] == "claws") {
+            p.Fail(name, std::string(what) + ": move the claw, or set " + name +
+                             " to off (coast to a stop)");
+          }
+          std::fprintf(stderr,
+                       "%s:%d: skating planner: %s %s; it coasts to a stop (set %s to "
+                       "off to say so)\n",
+                       p.file().c_str(), p.line(), name, what, name);
+          all = false;
+          break;
+        }
+        found[leg] = std::max(d + direction * com_forward_, 0.0);
+      }
+      if (!all) continue;
+      for (int leg : backward ? front_ : hind_) offset[backward][leg] = found[leg];
+    }
+    brake_.Configure(b, x0, hind_, front_, offset);
+    brake_enabled_ = brake_.Available(false) || brake_.Available(true);
   }
 
   // Plans the leg splines of a segment that starts now.
@@ -404,11 +533,12 @@ class SkatingPlanner final : public MotionPlanner {
         // not from the ground: after a push it is up by the skate's pitch onto its claw, and a
         // swing from the ground drove the claw on into it.
         // (At most the apex: a skate already that high rises no further before it comes down.)
-        const double swing_z0 = swing_from_measured_height_
-                                    ? std::min(MeasuredSwingPoint(state, active_leg_).z() -
-                                                   nominal_p_BWi_[active_leg_].z(),
-                                               swing_height_)
-                                    : 0.0;
+        const double swing_z0 =
+            swing_from_measured_height_
+                ? std::min(MeasuredContact(state, active_leg_, LegPhase::kSwing).z() -
+                               nominal_p_BWi_[active_leg_].z(),
+                           swing_height_)
+                : 0.0;
         {
           // The turn drags a stance skate sideways in B at -(x_P - x_G)·ω; over its stance
           // (two half-cycles less the swing) it should pass through nominal halfway.
@@ -431,6 +561,10 @@ class SkatingPlanner final : public MotionPlanner {
   }
 
   static constexpr double kMinStepTurnRate = 1e-3;  // rad/s
+  // m: a claw this close to the ground its rolling part stands on is down when the stroke
+  // starts (the estimator's claw_contact_height is 0.2 mm; the stroke presses it on from here).
+  // In a turn's posture a claw 2.2-5.3 mm up never bit, and the robot pivoted on the other.
+  static constexpr double kClawDownHeight = 0.002;
   // push_start claw: the pusher stops this far above the ground (m) and has at least this long
   // (s) to get there.
   static constexpr double kClawClearanceAtPushStart = 0.003;
@@ -439,6 +573,10 @@ class SkatingPlanner final : public MotionPlanner {
 
   GaitTiming timing_;
   StepTurn step_turn_;
+  ClawBrake brake_;
+  bool brake_enabled_{true};
+  bool brake_refused_{false};  // a claw missed the ground: coasting until still or asked to move
+  double last_x_[4] = {};      // m, each leg's reference x in the previous tick's plan
   double dt_{0.0025};
   double lean_{0.03}, lean_crossing_{0.3}, swing_height_{0.06}, com_forward_{0.0};
   double push_extra_nominal_{0.0}, push_length_max_{0.16}, speed_gain_{0.3};
