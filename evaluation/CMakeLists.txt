@@ -33,6 +33,7 @@ add_library(skate_evaluation SHARED
   src/metrics/heading.cc
   src/metrics/metric_support.cc
   src/metrics/skating.cc
+  src/metrics/stop.cc
   src/metrics/summary_figures.cc
   src/metrics/tracking.cc
   src/metrics/travel.cc

@@ -51,6 +51,7 @@ std::vector<CriteriaTableRow> LoadCriteriaTable(const std::string& path) {
 }
 
 std::string ScenarioKind(const ScenarioConfig& scenario, const std::string& skate_class) {
+  if (scenario.name.find("stop") != std::string::npos) return "stopping";
   if (scenario.name.find("turn") != std::string::npos) return "turning";
   if (scenario.name.find("incline") != std::string::npos) return "incline";
   if (skate_class == "skate::PointFoot") return "walking";
@@ -103,6 +104,9 @@ const std::vector<std::string>& MetricNames() {
       "roll_pitch",
       "speed_error",
       "step_turn_heading_change",
+      "stop_distance",
+      "stop_speed",
+      "stop_time",
       "straight_distance",
       "three_foot_support_rows",
       "velocity_clamp_bound",

@@ -198,11 +198,19 @@ TEST(PushMetrics, AlternatingPushesBittenWithTheComShifted) {
   SyntheticRun run;
   // LH pushes in [2.0, 2.4) s, RH in [3.0, 3.4) s; the COM is 2 cm toward each before.
   auto pusher = [](double t) { return t >= 2.0 && t < 2.4 ? 2 : (t >= 3.0 && t < 3.4 ? 3 : -1); };
-  run.plan = [pusher, &run](double t, Row* r) {
+  // Skating until 3.5 s; then, asked to stand, both hind claws brake in [3.6, 4.0) s: a brake,
+  // not two pushes.
+  auto braking = [](double t) { return t >= 3.6 && t < 4.0; };
+  run.plan = [pusher, braking, &run](double t, Row* r) {
+    (*r)[Col(p::kMode)] =
+        static_cast<double>(t < 3.5 ? SkateMode::kSkateForward : SkateMode::kStand);
     const int leg = pusher(t);
     if (leg >= 0) (*r)[Col(p::kPhase, run.info.legs[leg])] = static_cast<double>(LegPhase::kPush);
+    for (int i : {2, 3}) {
+      if (braking(t)) (*r)[Col(p::kPhase, run.info.legs[i])] = static_cast<double>(LegPhase::kPush);
+    }
   };
-  run.truth = [pusher, &run](double t, Row* r) {
+  run.truth = [pusher, braking, &run](double t, Row* r) {
     (*r)[Col(g::kP_ICom_I, "", 1)] = t < 2.5 ? 0.02 : -0.02;
     const int leg = pusher(t);
     if (leg >= 0) (*r)[Col(g::kClawFn, run.info.legs[leg])] = 50.0;
@@ -213,6 +221,38 @@ TEST(PushMetrics, AlternatingPushesBittenWithTheComShifted) {
   EXPECT_EQ(m.values.at("claw_bite_fraction"), 1.0);
   EXPECT_EQ(m.values.at("push_alternation"), 1.0);
   EXPECT_NEAR(m.values.at("com_shift_before_push"), 0.02, 1e-12);
+}
+
+// Skating at 0.5 m/s, asked to stand at 2 s, slowing at 0.5 m/s² to rest at 3 s: at rest
+// once every 0.25 s window from then on moves less than 5 mm (0.02 m/s), 0.14 s before the
+// truth's speed is zero; still moving at the end of the run, not stopped.
+TEST(StopMetrics, SpeedTimeAndDistanceOfTheFirstStandAfterSkating) {
+  for (const double decel : {0.5, 0.2}) {
+    SyntheticRun run;
+    run.plan = [](double t, Row* r) {
+      (*r)[Col(p::kMode)] =
+          static_cast<double>(t < 2.0 ? SkateMode::kSkateForward : SkateMode::kStand);
+    };
+    run.truth = [decel](double t, Row* r) {
+      const double s = std::clamp(t - 2.0, 0.0, 0.5 / decel);  // s braking so far
+      const double x = 0.5 * std::min(t, 2.0) + 0.5 * s - 0.5 * decel * s * s;
+      (*r)[Col(g::kP_IB_I, "", 0)] = x;
+      (*r)[Col(g::kP_IB_I, "", 2)] = 0.5;
+      (*r)[Col(g::kV_IB_I, "", 0)] = t < 2.0 ? 0.5 : 0.5 - decel * s;
+      (*r)[Col(g::kQ_IB, "", 0)] = 1.0;
+    };
+    Metrics m;
+    StopMetrics(run.Build(), run.info, &m);
+    EXPECT_NEAR(m.values.at("stop_speed"), 0.5, 1e-3);
+    if (decel == 0.2) {  // rest at 4.5 s: after the run's 4 s
+      EXPECT_EQ(m.values.count("stop_time"), 0u);
+      EXPECT_EQ(m.values.count("stop_distance"), 0u);
+      continue;
+    }
+    // x left to go at t: 0.25 (3 - t)²; the last window moving 5 mm starts at 3 - 0.1414.
+    EXPECT_NEAR(m.values.at("stop_time"), 1.0 - 0.1414, 2e-3);
+    EXPECT_NEAR(m.values.at("stop_distance"), 0.25 - 0.005, 1e-3);
+  }
 }
 
 TEST(TrackingMetrics, PlanOffsetAndAPerfectEstimator) {

@@ -1,6 +1,7 @@
 // Every shipped scenario loads, and none is looser than the checked-in criteria table
 // (configs/pass_criteria.csv): each criterion of the table that applies to the scenario's kind
-// (skating on wheels/blades, walking, turning, incline, or all) must be present with a value at
+// (skating on wheels/blades, walking, turning, incline, stopping, or all) must be present with a
+// value at
 // least as strict.
 
 #include <gtest/gtest.h>
@@ -30,7 +31,8 @@ TEST(ScenarioCriteria, TableIsWellFormed) {
     EXPECT_TRUE(r.criterion.rfind("min_", 0) == 0 || r.criterion.rfind("max_", 0) == 0)
         << r.criterion;
     EXPECT_TRUE(r.applies_to == "all" || r.applies_to == "skating" || r.applies_to == "walking" ||
-                r.applies_to == "turning" || r.applies_to == "incline")
+                r.applies_to == "turning" || r.applies_to == "incline" ||
+                r.applies_to == "stopping")
         << r.criterion;
   }
 }

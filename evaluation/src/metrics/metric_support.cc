@@ -18,6 +18,7 @@ PlannedPhases::PlannedPhases(const RunLogs& logs, const RunInfo& info)
   if (plan_.rows() == 0) throw std::runtime_error(plan_.file() + ": no rows");
   for (const std::string& leg : info.legs)
     columns_.push_back(plan_.Column(logs::plan::kPhase, leg));
+  mode_column_ = plan_.Column(logs::plan::kMode);
 }
 
 bool SkatesBackward(const RunLogs& logs) {

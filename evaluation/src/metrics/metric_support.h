@@ -51,11 +51,19 @@ class PlannedPhases {
     const size_t k = std::min(plan_.rows() - 1, gt_row / substeps_);
     return static_cast<LegPhase>(static_cast<int>(plan_.At(k, columns_[leg])));
   }
+  // Whether the operator command at a ground-truth row asks to skate (forward or backward): a
+  // claw down in a push phase otherwise is the planner's brake (claw_brake.h), not a push.
+  bool SkatingCommanded(size_t gt_row) const {
+    const size_t k = std::min(plan_.rows() - 1, gt_row / substeps_);
+    const auto mode = static_cast<SkateMode>(static_cast<int>(plan_.At(k, mode_column_)));
+    return mode == SkateMode::kSkateForward || mode == SkateMode::kSkateBackward;
+  }
 
  private:
   const LogTable& plan_;
   size_t substeps_;
   std::vector<int> columns_;
+  int mode_column_;
 };
 // Any tick commanded skate_backward: the hind legs glide, distances count backward.
 bool SkatesBackward(const RunLogs& logs);

@@ -91,7 +91,9 @@ void PushMetrics(const RunLogs& logs, const RunInfo& info, Metrics* m) {
   for (size_t r = 0; r < gt.rows(); ++r) {
     for (int i = 0; i < legs; ++i) {
       const LegPhase phase = phases.At(r, i);
-      if (phase == LegPhase::kPush && previous[i] != LegPhase::kPush) {  // a push begins
+      // A push begins (a claw put down while the operator asks to stand is a brake).
+      if (phase == LegPhase::kPush && previous[i] != LegPhase::kPush &&
+          phases.SkatingCommanded(r)) {
         ++pushes;
         if (last_leg >= 0) ++successions;
         if (last_leg >= 0 && last_leg != i) ++alternations;

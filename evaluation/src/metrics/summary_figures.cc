@@ -27,6 +27,7 @@ Metrics ComputeRunMetrics(const RunLogs& logs, const RunInfo& info, const FallRu
   CostOfTransport(logs, info, &m);
   HostCostOfTransport(logs, info, &m);
   HeadingMetrics(logs, info, &m);
+  StopMetrics(logs, info, &m);
   SkateContactMetrics(logs, info, &m);
   PushMetrics(logs, info, &m);
   TrackingMetrics(logs, info, &m);

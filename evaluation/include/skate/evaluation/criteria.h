@@ -24,7 +24,8 @@ struct CriteriaTableRow {
 // Throws std::runtime_error naming file:line on a malformed row.
 std::vector<CriteriaTableRow> LoadCriteriaTable(const std::string& path);
 
-// Which rows of the table a scenario must carry: "turning" (named *turn*: they stand while they
+// Which rows of the table a scenario must carry: "stopping" (named *stop*: skating, then asked
+// to stand; their criteria are the stop's), "turning" (named *turn*: they stand while they
 // turn), "incline" (*incline*: they roll downhill faster than commanded), "walking" (point
 // feet), else "skating".
 std::string ScenarioKind(const ScenarioConfig& scenario, const std::string& skate_class);

@@ -47,6 +47,12 @@ void HostCostOfTransport(const RunLogs& logs, const RunInfo& info, Metrics* m);
 // final_heading_change (unwrapped), step_turn_heading_change (from the first standing tick with
 // a yaw rate).
 void HeadingMetrics(const RunLogs& logs, const RunInfo& info, Metrics* m);
+// The first stand request after skating: stop_speed (m/s, the truth's horizontal speed then),
+// stop_time (s until at rest: every 0.25 s window from then on with a net speed below
+// 0.02 m/s, until the run ends or skating is asked again) and stop_distance (m, the torso's
+// path meanwhile). Absent without such a request, and stop_time / stop_distance absent if the
+// robot is not at rest by then.
+void StopMetrics(const RunLogs& logs, const RunInfo& info, Metrics* m);
 // Skating only: front_wheel_contact (gliding pair on the ground), claw_contact_outside_push,
 // wheel_speed_error (wheels only).
 void SkateContactMetrics(const RunLogs& logs, const RunInfo& info, Metrics* m);
