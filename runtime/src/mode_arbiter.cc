@@ -5,14 +5,14 @@
 
 namespace skate::runtime {
 
-OperatorCommand ModeArbiter::Arbitrate(double time, const OperatorCommand& filtered) {
+OperatorCommand ModeArbiter::Arbitrate(double time, const OperatorCommand& filtered,
+                                       const OperatorCommand& requested) {
   OperatorCommand out = filtered;
   if (!automatic_) {
     out.mode = mode_;
     return out;
   }
   const double v = filtered.v_forward;
-  const bool turning = std::abs(filtered.yaw_rate) > spec_.auto_turn_yaw_rate;
   switch (mode_) {
     case SkateMode::kStand:
       if (v > spec_.auto_start_speed) {
@@ -25,9 +25,12 @@ OperatorCommand ModeArbiter::Arbitrate(double time, const OperatorCommand& filte
     case SkateMode::kSkateForward:
     case SkateMode::kSkateBackward:
     case SkateMode::kWalk: {
-      // Along the mode's own direction only: a reversal is a stop first.
-      const double along = mode_ == SkateMode::kSkateBackward ? -v : v;
-      const bool idle = along < spec_.auto_stop_speed && !turning;
+      // Along the mode's own direction only: a reversal is a stop first. Idle once the operator
+      // asks for (almost) nothing, however far the ramped command still has to decay.
+      const double asked =
+          mode_ == SkateMode::kSkateBackward ? -requested.v_forward : requested.v_forward;
+      const bool idle = asked < spec_.auto_stop_speed &&
+                        !(std::abs(requested.yaw_rate) > spec_.auto_turn_yaw_rate);
       if (!idle) {
         idle_since_ = -1.0;
       } else if (idle_since_ < 0.0) {

@@ -43,6 +43,23 @@ TEST(ModeArbiter, AForwardTwistStartsSkatingAndIdleReturnsToStand) {
   EXPECT_EQ(a.changes(), 2u);
 }
 
+// Idle is timed from the operator letting go (its request zero), not from the end of the
+// ramped command's decay: stand one idle time after the release, the ramp still above
+// stop_speed.
+TEST(ModeArbiter, IdleIsTimedFromTheOperatorsRequestNotTheRampedCommand) {
+  ModeArbiter a(Spec());
+  EXPECT_EQ(a.Arbitrate(0.0, Velocity(0.3)).mode, SkateMode::kSkateForward);
+  const OperatorCommand released = Velocity(0.0);
+  EXPECT_EQ(a.Arbitrate(5.0, Velocity(0.25), released).mode, SkateMode::kSkateForward);
+  EXPECT_EQ(a.Arbitrate(5.5, Velocity(0.1), released).mode, SkateMode::kSkateForward);
+  EXPECT_EQ(a.Arbitrate(6.0, Velocity(0.05), released).mode, SkateMode::kStand);
+  // Asked again before the idle time: still skating.
+  EXPECT_EQ(a.Arbitrate(6.1, Velocity(0.1)).mode, SkateMode::kSkateForward);
+  EXPECT_EQ(a.Arbitrate(6.5, Velocity(0.05), released).mode, SkateMode::kSkateForward);
+  EXPECT_EQ(a.Arbitrate(6.9, Velocity(0.1), Velocity(0.1)).mode, SkateMode::kSkateForward);
+  EXPECT_EQ(a.Arbitrate(7.8, Velocity(0.1), released).mode, SkateMode::kSkateForward);
+}
+
 TEST(ModeArbiter, AYawRateWhileIdleKeepsSkatingAndAPureYawRateStandsToTurn) {
   ModeArbiter a(Spec());
   EXPECT_EQ(a.Arbitrate(0.0, Velocity(0.0, 0.3)).mode, SkateMode::kStand);  // stepping turn

@@ -172,7 +172,8 @@ OperatorCommand DdsOperatorInput::CommandFor(const SensorFrame& sensors) {
       ++mode_rejected_;
     }
   }
-  return arbiter_.Arbitrate(time, filter_.Update(time));
+  const OperatorCommand& filtered = filter_.Update(time);
+  return arbiter_.Arbitrate(time, filtered, filter_.target());
 }
 
 void DdsOperatorInput::Report(evaluation::HostSummary* s) const {

@@ -3,11 +3,11 @@
 // tool) either names a mode (stand, skate_forward, skate_backward, walk) or asks for "auto",
 // the default for teleop: then the velocity alone drives the robot. From standing, a forward
 // speed above `start_speed` starts skating forward, a backward one skating backward; a pure yaw
-// rate is the stepping turn (stand with a yaw rate); idle (speed below `stop_speed`, no yaw
-// rate) for `idle_time` seconds returns to stand. Skating forward never takes a backward speed
-// (it is clamped to zero: the robot coasts, then stands, then may skate backward), so every mode
-// change is one the planner makes itself (stand <-> skate), never a jump. The two speed
-// thresholds are the hysteresis. DDS-free; real time: no allocation, no exceptions.
+// rate is the stepping turn (stand with a yaw rate); idle (the operator asking for less than
+// `stop_speed`, no yaw rate) for `idle_time` seconds returns to stand. Skating forward never takes
+// a backward speed (it is clamped to zero: the robot coasts, then stands, then may skate backward),
+// so every mode change is one the planner makes itself (stand <-> skate), never a jump. The two
+// speed thresholds are the hysteresis. DDS-free; real time: no allocation, no exceptions.
 
 #include <cstdint>
 
@@ -32,8 +32,14 @@ class ModeArbiter {
   }
 
   // The command in force at `time` (s, robot time): `filtered` is the bounded, rate-limited
-  // operator velocity (OperatorFilter); its mode is replaced by the arbitrated one.
-  OperatorCommand Arbitrate(double time, const OperatorCommand& filtered);
+  // operator velocity (OperatorFilter); its mode is replaced by the arbitrated one. `requested`
+  // is what the operator asks for now (OperatorFilter::target): idle is timed from when the
+  // operator lets go, not from when the ramped command has decayed (0.6 s later from 0.3 m/s).
+  OperatorCommand Arbitrate(double time, const OperatorCommand& filtered,
+                            const OperatorCommand& requested);
+  OperatorCommand Arbitrate(double time, const OperatorCommand& filtered) {
+    return Arbitrate(time, filtered, filtered);
+  }
 
   bool automatic() const { return automatic_; }
   SkateMode mode() const { return mode_; }

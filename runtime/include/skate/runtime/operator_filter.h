@@ -30,6 +30,9 @@ class OperatorFilter {
   void SetMode(SkateMode mode) { output_.mode = mode; }
   // The command in force at robot time `time` (non-decreasing across calls).
   const OperatorCommand& Update(double time);
+  // The velocity the operator asks for now (bounded; zero once the deadman fired), which the
+  // command in force ramps toward.
+  const OperatorCommand& target() const { return target_; }
 
   std::uint64_t accepted() const { return accepted_; }
   std::uint64_t rejected() const { return rejected_; }
