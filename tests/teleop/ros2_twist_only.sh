@@ -5,10 +5,9 @@
 # (plain Fast DDS, ROS 2's types and topic names only, no Skate code).
 #   1. 0.3 m/s forward for 10 s: the robot skates >= 2 m forward (ground truth), and once the
 #      twists stop it comes to rest (|v| < 0.02 m/s) and stays still; the host's plan shows
-#      stand -> skate_forward -> stand, chosen by the velocity alone. The time from the last
-#      Twist to rest is printed and bounded by 10 s: the issue asks 3 s, and the robot, which
-#      has no brake but its rolling resistance and the stand's claws, takes 3.0-8.5 s
-#      depending on where in its gait the Twists stop (braking: the "skate better" issue).
+#      stand -> skate_forward -> stand, chosen by the velocity alone. At rest within 3 s of
+#      the last Twist: the stand request (0.5 s of no Twist) brakes on the hind claws
+#      (claw_brake.h); before the brake the robot coasted, 3.0-8.5 s.
 #   2. A pure yaw rate (0.3 rad/s, 14 s): the stepping turn turns the robot >= 45 degrees.
 #      Then rt/skate/mode (std_msgs/msg/String, as `ros2 topic pub /skate/mode`): a text that
 #      is no mode is rejected and counted; "stand" holds the robot standing under a forward
@@ -89,11 +88,14 @@ starts = [t_stop + 0.1 * k for k in range(int((t_end - 0.5 - t_stop) / 0.1) + 1)
 moving = [t for t in starts if net_speed(t) >= 0.02]
 t_rest = (moving[-1] + 0.5) if moving else t_stop
 at3 = speed(at(t_stop + 3.0))
+claws = [float(r["LH_claw_fn"]) + float(r["RH_claw_fn"]) for r in gt if float(r["time"]) > t_stop]
 print("twists stopped at t %.2f s: %.2f m forward (bound 2); |v| %.3f m/s 3 s later; at rest "
-      "(every 0.5 s window's net speed < 0.02 m/s from then on) from t %.2f s, %.2f s after the last Twist (bound 10; the issue "
-      "asks 3); %.1f s of rest seen" % (t_stop, dx, at3, t_rest, t_rest - t_stop, t_end - t_rest))
+      "(every 0.5 s window's net speed < 0.02 m/s from then on) from t %.2f s, %.2f s after the "
+      "last Twist (bound 3); %.1f s of rest seen; hind claws' load after it up to %.0f N" %
+      (t_stop, dx, at3, t_rest, t_rest - t_stop, t_end - t_rest, max(claws)))
 assert dx >= 2.0, "skated less than 2 m"
-assert t_rest - t_stop <= 10.0, "not at rest within 10 s of the twists stopping"
+assert t_rest - t_stop <= 3.0, "not at rest within 3 s of the twists stopping"
+assert max(claws) > 20.0, "the hind claws never bit: it did not brake on them"
 assert t_end - t_rest >= 2.0, "too little of the run after the stop to see it stay at rest"
 PY
 
