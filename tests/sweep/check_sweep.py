@@ -9,6 +9,10 @@ check_sweep.py same A B        A/sweep.csv and B/sweep.csv hold the same rows (s
                                equals B/summary.md.
 check_sweep.py k8s FILE N      FILE is a Kubernetes List: an Indexed Job of N completions whose
                                command reads JOB_COMPLETION_INDEX, and a merge Job.
+check_sweep.py dims DIR        every job of the speed x yaw_rate x planner/swing_height x incline
+                               sweep ran what its row says: its plan's forward speed and yaw rate
+                               once skating, its hind swing's apex above the stance, its world's
+                               slope (the truth's terrain normal), and the copies it ran from.
 """
 import csv
 import json
@@ -179,6 +183,46 @@ def check_k8s(path, shards):
     print("k8s: Indexed Job of %d completions reading JOB_COMPLETION_INDEX, and a merge Job" % shards)
 
 
+def check_dims(out):
+    rows = list(csv.DictReader(open(out + "/sweep.csv")))
+    if len(rows) != 16:
+        fail("%d rows, expected 16" % len(rows))
+    seen = set()
+    for row in rows:
+        job = "%s/runs/job_%06d" % (out, int(row["job"]))
+        speed, yaw = float(row["speed"]), float(row["yaw_rate"])
+        swing, incline = float(row["planner/swing_height"]), float(row["incline"])
+        seen.add((speed, yaw, swing, incline))
+        robot = open(job + "/robot.xml").read()
+        if '<param name="swing_height" value="%s"/>' % row["planner/swing_height"] not in robot:
+            fail(job + "/robot.xml does not set the planner's swing_height " + row["planner/swing_height"])
+        if 'angle_deg="%s"' % row["incline"] not in open(job + "/world.xml").read():
+            fail(job + "/world.xml is not inclined by " + row["incline"])
+        plan = list(csv.DictReader(open(job + "/plan.csv")))
+        moving = [r for r in plan if float(r["time"]) > 1.05]
+        for r in moving:
+            if abs(float(r["v_forward"]) - speed) > 1e-9 or abs(float(r["yaw_rate"]) - yaw) > 1e-9:
+                fail("%s: at t %s the plan answers forward %s, yaw rate %s; the row asks %s, %s"
+                     % (job, r["time"], r["v_forward"], r["yaw_rate"], speed, yaw))
+        # The hind swing's apex above its stance height: the planner's swing_height.
+        stance_z = float(plan[0]["LH_p_BWi_C_z"])
+        apex = max(float(r[leg + "_p_BWi_C_z"]) for r in moving for leg in ("LH", "RH")) - stance_z
+        if abs(apex - swing) > 2e-3:
+            fail("%s: swing apex %.4f m above the stance, the row asks %.4f" % (job, apex, swing))
+        # The world's slope, from the truth's terrain normal (rising along +x: n = (-sin a, 0, cos a)).
+        gt = list(csv.DictReader(open(job + "/ground_truth.csv")))
+        n_x, n_z = float(gt[-1]["n_terrain_I_x"]), float(gt[-1]["n_terrain_I_z"])
+        slope = math.degrees(math.atan2(-n_x, n_z))
+        if abs(slope - incline) > 0.05:
+            fail("%s: the ground slopes %.3f deg, the row asks %.3f" % (job, slope, incline))
+        print("job %s: speed %.2f yaw %.2f swing %.3f (apex %.4f) incline %.1f (slope %.3f): %s"
+              % (row["job"], speed, yaw, swing, apex, incline, slope,
+                 "pass" if row["pass"] == "1" else "FAIL " + row["failed"]))
+    if len(seen) != 16:
+        fail("%d distinct combinations, expected 16" % len(seen))
+    print("dims: every job ran what its row says")
+
+
 if __name__ == "__main__":
     if sys.argv[1] == "maps":
         check_maps(sys.argv[2])
@@ -186,5 +230,7 @@ if __name__ == "__main__":
         check_same(sys.argv[2], sys.argv[3])
     elif sys.argv[1] == "k8s":
         check_k8s(sys.argv[2], int(sys.argv[3]))
+    elif sys.argv[1] == "dims":
+        check_dims(sys.argv[2])
     else:
         fail("unknown check " + sys.argv[1])

@@ -5,9 +5,12 @@
 #           summary).
 #   shards: the small sweep unsharded and in 3 shards merged: identical CSV (wall-clock columns
 #           excepted) and summary; a bad spec and a bad merge fail with a clear message.
+#   dims:   commanded speed x yaw rate x planner/swing_height x incline (16 jobs): each job ran
+#           what its row says (its plan's commands and swing apex, its world's slope); an
+#           unknown plugin parameter is refused before any job runs.
 set -euo pipefail
 skate=$1 src=$2 out=$3 mode=$4
-here=$src/tests/sweep
+here=$(cd "$src/tests/sweep" && pwd)
 rm -rf "$out"
 mkdir -p "$out"
 case $mode in
@@ -45,6 +48,20 @@ shards)
   printf '<skate_sweep name="x" format="1">\n  <scenario file="%s"/>\n  <parameter name="gravity" values="1"/>\n</skate_sweep>\n' "$here/short_skate.xml" >"$bad"
   if "$skate" sweep "$bad" -o "$out/bad" 2>"$out/bad.err"; then echo "FAIL: bad spec ran"; exit 1; fi
   grep -q "bad.xml:3: unknown parameter 'gravity'" "$out/bad.err" || { cat "$out/bad.err"; exit 1; }
+  ;;
+dims)
+  timeout 300 "$skate" sweep "$here/dims_sweep.xml" -j 2 -o "$out/dims"
+  python3 "$here/check_sweep.py" dims "$out/dims"
+  # A plugin parameter its plugin does not take: refused once, before any job, naming the
+  # spec's line and the plugin's list.
+  bad=$out/bad_param.xml
+  printf '<skate_sweep name="x" format="1">\n  <scenario file="%s"/>\n  <parameter name="planner/no_such_param" values="1"/>\n</skate_sweep>\n' "$here/short_skate.xml" >"$bad"
+  if "$skate" sweep "$bad" -o "$out/bad_param" 2>"$out/bad_param.err"; then
+    echo "FAIL: an unknown plugin parameter ran"; exit 1
+  fi
+  grep -q "bad_param.xml:3: planner/no_such_param: .*unknown parameter; this plugin reads" \
+    "$out/bad_param.err" || { cat "$out/bad_param.err"; exit 1; }
+  if find "$out/bad_param/runs" -name 'job_*' | grep -q .; then echo "FAIL: jobs ran"; exit 1; fi
   ;;
 k8s)
   "$skate" sweep "$here/small_sweep.xml" --k8s --shards 3 -j 1 -o "$out/k8s_sweep" >/dev/null

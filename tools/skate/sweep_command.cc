@@ -20,6 +20,7 @@
 #include "sweep_cluster.h"
 #include "sweep_report.h"
 #include "sweep_spec.h"
+#include "sweep_variant.h"
 
 namespace skate::tools {
 namespace {
@@ -123,6 +124,19 @@ int RunSweep(const SweepOptions& o) {
   }
   fs::create_directories(out + "/runs");
   fs::remove(out + "/done.json");
+  // A swept plugin parameter its plugin does not take fails here, once, naming the spec's line,
+  // not in every job.
+  if (!jobs.empty()) {
+    const std::string check = out + "/runs/configure_check";
+    try {
+      CheckJobConfigures(spec, jobs.front(), check);
+    } catch (const std::exception& e) {
+      std::fprintf(stderr, "skate sweep: %s\n", e.what());
+      fs::remove_all(check);
+      return 2;
+    }
+    fs::remove_all(check);
+  }
   WriteSweepInfo(out + "/sweep.json", info);
   std::fprintf(stderr, "skate sweep: %s, shard %d/%d: %zu of %zu jobs, %d at a time, in %s\n",
                spec.name.c_str(), shard, shards, jobs.size(), spec.JobCount(), parallel,
@@ -141,7 +155,9 @@ int RunSweep(const SweepOptions& o) {
         [&](std::size_t i) {
           const std::string report = report_of(jobs[i]);
           fs::create_directories(report);
-          std::vector<std::string> args = {self,      "run",      spec.scenario, "--inprocess",
+          // The scenario, or the job's copy with its commands, world or robot config edited.
+          const std::string scenario = WriteJobScenario(spec, jobs[i], report);
+          std::vector<std::string> args = {self,      "run",      scenario, "--inprocess",
                                            "--quiet", "--report", report};
           const std::vector<std::string> options = RunOptionsOf(spec, jobs[i]);
           args.insert(args.end(), options.begin(), options.end());

@@ -1,5 +1,7 @@
 #include "sweep_spec.h"
 
+#include "sweep_variant.h"
+
 #include <tinyxml2.h>
 
 #include <cmath>
@@ -36,6 +38,7 @@ double Attribute(const std::string& file, const tinyxml2::XMLElement* e, const c
 }
 
 bool KnownParameter(const std::string& name) {
+  if (IsVariantParameter(name)) return true;  // speed, yaw_rate, incline, PART/NAME
   for (const SweepParameterKind& k : SweepParameterKinds()) {
     if (name == k.name) return true;
   }
@@ -112,6 +115,12 @@ const std::vector<SweepParameterKind>& SweepParameterKinds() {
       {"payload_y", "m"},
       {"payload_z", "m"},
       {"initial_yaw", "degrees, the torso's heading at t = 0 (--initial-yaw)"},
+      {"speed", "m/s, the forward speed of every command that moves (the job's scenario copy)"},
+      {"yaw_rate", "rad/s, of every command that moves or turns (the job's scenario copy)"},
+      {"incline", "degrees, the world's ground tilted uphill along the initial heading"},
+      {"PART/NAME",
+       "a plugin <param> of the robot config, PART estimator, planner, controller "
+       "or skate (e.g. planner/swing_height)"},
   };
   return kinds;
 }
