@@ -210,7 +210,7 @@ TEST(PushMetrics, AlternatingPushesBittenWithTheComShifted) {
       if (braking(t)) (*r)[Col(p::kPhase, run.info.legs[i])] = static_cast<double>(LegPhase::kPush);
     }
   };
-  run.truth = [pusher, braking, &run](double t, Row* r) {
+  run.truth = [pusher, &run](double t, Row* r) {
     (*r)[Col(g::kP_ICom_I, "", 1)] = t < 2.5 ? 0.02 : -0.02;
     const int leg = pusher(t);
     if (leg >= 0) (*r)[Col(g::kClawFn, run.info.legs[leg])] = 50.0;

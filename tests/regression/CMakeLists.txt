@@ -94,3 +94,9 @@ add_test(NAME regression.generated_robots_wheels_straight
                  ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR} wheels_straight anymal_b_wheels)
 set_tests_properties(regression.generated_robots_wheels_straight PROPERTIES LABELS regression
                      TIMEOUT 600)
+
+# Standing on a 3° slope: the claw brake stops the rolling-back robot and holds it parked.
+add_test(NAME regression.stand_on_slope
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/stand_on_slope.sh $<TARGET_FILE:skate>
+                 ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR}/report/stand_on_slope)
+set_tests_properties(regression.stand_on_slope PROPERTIES LABELS regression TIMEOUT 300)

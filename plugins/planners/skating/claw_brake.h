@@ -73,6 +73,10 @@ class ClawBrake {
     return std::isfinite(offset_[d][legs_[d][0]]) && std::isfinite(offset_[d][legs_[d][1]]);
   }
   const ClawBrakeParams& params() const { return params_; }
+  // Braking against backward travel (the front legs) rather than forward (the hind legs).
+  bool backward() const { return backward_; }
+  // Putting the claws down: gliding to them or in the stroke.
+  bool stopping() const { return stage_ == Stage::kPreposition || stage_ == Stage::kStroke; }
   // m: the stroke planned (0 before one).
   double stroke_length() const { return stroke_length_; }
 

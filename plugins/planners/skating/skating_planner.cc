@@ -239,9 +239,26 @@ class SkatingPlanner final : public MotionPlanner {
     if (skating || turn_requested || std::abs(v_heading) <= brake_.params().speed) {
       brake_refused_ = false;
     }
+    // Rolling the other way than the claws being put down brake (a robot set down on a slope
+    // first settles forward, then rolls back): the skates glide back, then the other pair brakes.
+    if (brake_.stopping() &&
+        (brake_.backward() ? -v_heading : v_heading) < -brake_.params().speed) {
+      const double x_rolling[2] = {ContactFromTorso(state, brake_.leg(0), LegPhase::kStance).x(),
+                                   ContactFromTorso(state, brake_.leg(1), LegPhase::kStance).x()};
+      brake_.Release(t, x_rolling);
+    }
+    // Rolling one way for kBrakeDebounce (not a robot settling on its legs, which sways
+    // forward and back at first).
+    const int rolling = v_heading > brake_.params().speed    ? 1
+                        : v_heading < -brake_.params().speed ? -1
+                                                             : 0;
+    if (rolling != rolling_direction_) {
+      rolling_direction_ = rolling;
+      rolling_since_ = t;
+    }
     if (brake_enabled_ && !brake_refused_ && !skating && gait_start_ < 0.0 &&
-        !step_turn_.active() && brake_.idle() && std::abs(v_heading) > brake_.params().speed &&
-        brake_.Available(v_heading < 0.0)) {
+        !step_turn_.active() && brake_.idle() && rolling != 0 &&
+        t - rolling_since_ >= kBrakeDebounce - 1e-9 && brake_.Available(v_heading < 0.0)) {
       brake_.Engage(t, v_heading, last_x_);
     }
     const ClawBrake::Event event = brake_.Advance(t, std::abs(v_heading));
@@ -397,6 +414,8 @@ class SkatingPlanner final : public MotionPlanner {
     step_turn_.Reset();
     brake_.Reset();
     brake_refused_ = false;
+    rolling_direction_ = 0;
+    rolling_since_ = state.time;
     for (int i = 0; i < 4; ++i) last_x_[i] = nominal_p_BWi_[i].x();
     initialized_ = true;
   }
@@ -565,6 +584,7 @@ class SkatingPlanner final : public MotionPlanner {
   // starts (the estimator's claw_contact_height is 0.2 mm; the stroke presses it on from here).
   // In a turn's posture a claw 2.2-5.3 mm up never bit, and the robot pivoted on the other.
   static constexpr double kClawDownHeight = 0.002;
+  static constexpr double kBrakeDebounce = 0.1;  // s
   // push_start claw: the pusher stops this far above the ground (m) and has at least this long
   // (s) to get there.
   static constexpr double kClawClearanceAtPushStart = 0.003;
@@ -575,8 +595,11 @@ class SkatingPlanner final : public MotionPlanner {
   StepTurn step_turn_;
   ClawBrake brake_;
   bool brake_enabled_{true};
-  bool brake_refused_{false};  // a claw missed the ground: coasting until still or asked to move
-  double last_x_[4] = {};      // m, each leg's reference x in the previous tick's plan
+  bool brake_refused_{false};
+  int rolling_direction_{0};  // sign of the torso's speed along the heading beyond brake_speed
+  double rolling_since_{
+      0.0};  // s, since when  // a claw missed the ground: coasting until still or asked to move
+  double last_x_[4] = {};  // m, each leg's reference x in the previous tick's plan
   double dt_{0.0025};
   double lean_{0.03}, lean_crossing_{0.3}, swing_height_{0.06}, com_forward_{0.0};
   double push_extra_nominal_{0.0}, push_length_max_{0.16}, speed_gain_{0.3};
