@@ -234,7 +234,7 @@ class SkatingPlanner final : public MotionPlanner {
     if (new_segment) BeginSegment(g, v_cmd, v_along, backward, state);
     current_ = g;
     const double ts = t - segment_start_;
-    // Standing, still rolling: brake (not while a stepping turn moves the skates).
+    // Standing, still rolling: brake (not while a stepping turn is asked for or moves the skates).
     const double v_heading = h_I.dot(state.v_IB_I);
     if (skating || turn_requested || std::abs(v_heading) <= brake_.params().speed) {
       brake_refused_ = false;
@@ -256,7 +256,7 @@ class SkatingPlanner final : public MotionPlanner {
       rolling_direction_ = rolling;
       rolling_since_ = t;
     }
-    if (brake_enabled_ && !brake_refused_ && !skating && gait_start_ < 0.0 &&
+    if (brake_enabled_ && !brake_refused_ && !skating && !turn_requested && gait_start_ < 0.0 &&
         !step_turn_.active() && brake_.idle() && rolling != 0 &&
         t - rolling_since_ >= kBrakeDebounce - 1e-9 && brake_.Available(v_heading < 0.0)) {
       brake_.Engage(t, v_heading, last_x_);
