@@ -47,11 +47,17 @@ void AbsolutePaths(tinyxml2::XMLElement* e, const fs::path& dir) {
   }
 }
 
-std::string FormatNumber(double v) { return FormatValue(v); }
-
 bool Moves(const char* mode) {
   const std::string m = mode ? mode : "";
   return m == "skate_forward" || m == "skate_backward" || m == "walk";
+}
+
+// A base file into `doc` once (its paths made absolute); later edits of the job reuse it.
+void LoadCopy(const std::string& path, bool* loaded, tinyxml2::XMLDocument* doc) {
+  if (*loaded) return;
+  Load(path, doc);
+  if (doc->RootElement()) AbsolutePaths(doc->RootElement(), fs::path(path).parent_path());
+  *loaded = true;
 }
 
 }  // namespace
@@ -108,11 +114,11 @@ std::string WriteJobScenario(const SweepSpec& spec, const SweepJob& job,
                       (std::string(mode) == "walk" && at->DoubleAttribute("forward", 1.0) < 0.0)
                   ? -1.0
                   : 1.0;
-          at->SetAttribute("forward", FormatNumber(sign * std::abs(value)).c_str());
+          at->SetAttribute("forward", FormatValue(sign * std::abs(value)).c_str());
           ++edited;
         } else if (name == "yaw_rate" &&
                    (Moves(mode) || at->DoubleAttribute("yaw_rate", 0.0) != 0.0)) {
-          at->SetAttribute("yaw_rate", FormatNumber(value).c_str());
+          at->SetAttribute("yaw_rate", FormatValue(value).c_str());
           ++edited;
         }
       }
@@ -123,12 +129,7 @@ std::string WriteJobScenario(const SweepSpec& spec, const SweepJob& job,
       }
     } else if (name == "incline") {
       const std::string world_file = world->Attribute("file");
-      if (!world_edited) {
-        Load(world_file, &world_doc);
-        if (world_doc.RootElement()) {
-          AbsolutePaths(world_doc.RootElement(), fs::path(world_file).parent_path());
-        }
-      }
+      LoadCopy(world_file, &world_edited, &world_doc);
       tinyxml2::XMLElement* w = world_doc.RootElement();
       tinyxml2::XMLElement* ground = w ? w->FirstChildElement("ground") : nullptr;
       if (!ground) {
@@ -137,19 +138,13 @@ std::string WriteJobScenario(const SweepSpec& spec, const SweepJob& job,
       }
       // The same plane through the same height, tilted to rise along the initial heading.
       ground->SetName("incline");
-      ground->SetAttribute("angle_deg", FormatNumber(value).c_str());
-      ground->SetAttribute("heading_deg", FormatNumber(initial_yaw).c_str());
-      world_edited = true;
+      ground->SetAttribute("angle_deg", FormatValue(value).c_str());
+      ground->SetAttribute("heading_deg", FormatValue(initial_yaw).c_str());
     } else {
       const size_t slash = name.find('/');
       const std::string part = name.substr(0, slash), param = name.substr(slash + 1);
       const std::string robot_file = robot->Attribute("config");
-      if (!robot_edited) {
-        Load(robot_file, &robot_doc);
-        if (robot_doc.RootElement()) {
-          AbsolutePaths(robot_doc.RootElement(), fs::path(robot_file).parent_path());
-        }
-      }
+      LoadCopy(robot_file, &robot_edited, &robot_doc);
       tinyxml2::XMLElement* r = robot_doc.RootElement();
       tinyxml2::XMLElement* element = r ? r->FirstChildElement(part.c_str()) : nullptr;
       if (!element) {
@@ -165,8 +160,7 @@ std::string WriteJobScenario(const SweepSpec& spec, const SweepJob& job,
         found = element->InsertNewChildElement("param");
         found->SetAttribute("name", param.c_str());
       }
-      found->SetAttribute("value", FormatNumber(value).c_str());
-      robot_edited = true;
+      found->SetAttribute("value", FormatValue(value).c_str());
     }
   }
   fs::create_directories(job_dir);

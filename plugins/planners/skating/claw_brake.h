@@ -77,8 +77,6 @@ class ClawBrake {
   bool backward() const { return backward_; }
   // Putting the claws down: gliding to them or in the stroke.
   bool stopping() const { return stage_ == Stage::kPreposition || stage_ == Stage::kStroke; }
-  // m: the stroke planned (0 before one).
-  double stroke_length() const { return stroke_length_; }
 
   // Starts a stop at time t, the torso moving at v_along (m/s, signed along the heading);
   // x_now[i]: leg i's reference x this tick before the brake (a push cut short by the stand

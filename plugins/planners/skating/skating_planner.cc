@@ -184,8 +184,8 @@ class SkatingPlanner final : public MotionPlanner {
         command.mode == SkateMode::kStand && std::abs(yaw_rate) > kMinStepTurnRate;
     // Asked to move: parked or braking claws glide back to the stance first.
     if ((skating || turn_requested) && brake_.engaged()) {
-      const double x_rolling[2] = {ContactFromTorso(state, brake_.leg(0), LegPhase::kStance).x(),
-                                   ContactFromTorso(state, brake_.leg(1), LegPhase::kStance).x()};
+      double x_rolling[2];
+      BrakingContactsX(state, LegPhase::kStance, x_rolling);
       brake_.Release(t, x_rolling);
     }
     if (!step_turn_.active() && turn_requested && gait_start_ < 0.0 && brake_.idle() &&
@@ -243,8 +243,8 @@ class SkatingPlanner final : public MotionPlanner {
     // first settles forward, then rolls back): the skates glide back, then the other pair brakes.
     if (brake_.stopping() &&
         (brake_.backward() ? -v_heading : v_heading) < -brake_.params().speed) {
-      const double x_rolling[2] = {ContactFromTorso(state, brake_.leg(0), LegPhase::kStance).x(),
-                                   ContactFromTorso(state, brake_.leg(1), LegPhase::kStance).x()};
+      double x_rolling[2];
+      BrakingContactsX(state, LegPhase::kStance, x_rolling);
       brake_.Release(t, x_rolling);
     }
     // Rolling one way for kBrakeDebounce (not a robot settling on its legs, which sways
@@ -256,25 +256,23 @@ class SkatingPlanner final : public MotionPlanner {
       rolling_direction_ = rolling;
       rolling_since_ = t;
     }
-    if (brake_enabled_ && !brake_refused_ && !skating && !turn_requested && gait_start_ < 0.0 &&
+    if (!brake_refused_ && !skating && !turn_requested && gait_start_ < 0.0 &&
         !step_turn_.active() && brake_.idle() && rolling != 0 &&
         t - rolling_since_ >= kBrakeDebounce - 1e-9 && brake_.Available(v_heading < 0.0)) {
       brake_.Engage(t, v_heading, last_x_);
     }
     const ClawBrake::Event event = brake_.Advance(t, std::abs(v_heading));
-    if (event == ClawBrake::Event::kStroke &&
-        (ClawHeight(state, brake_.leg(0)) > kClawDownHeight ||
-         ClawHeight(state, brake_.leg(1)) > kClawDownHeight)) {
+    if (event == ClawBrake::Event::kStroke && HighestBrakingClaw(state) > kClawDownHeight) {
       // A claw that did not reach the ground (the posture of a turn, a lean) would leave the
       // robot pivoting on the other one: no stroke, the robot coasts (claw_brake.h).
-      const double x_rolling[2] = {ContactFromTorso(state, brake_.leg(0), LegPhase::kStance).x(),
-                                   ContactFromTorso(state, brake_.leg(1), LegPhase::kStance).x()};
+      double x_rolling[2];
+      BrakingContactsX(state, LegPhase::kStance, x_rolling);
       brake_.Coast(t, x_rolling);
       brake_refused_ = true;
     } else if (event != ClawBrake::Event::kNone) {
-      for (int k = 0; k < 2; ++k) {
-        brake_.ClawAt(k, ContactFromTorso(state, brake_.leg(k), LegPhase::kPush).x());
-      }
+      double x_claw[2];
+      BrakingContactsX(state, LegPhase::kPush, x_claw);
+      for (int k = 0; k < 2; ++k) brake_.ClawAt(k, x_claw[k]);
     }
 
     // Torso: lateral lean on quintics, constant height along the terrain normal.
@@ -357,9 +355,8 @@ class SkatingPlanner final : public MotionPlanner {
   }
 
  private:
-  // Where leg i's contact point in `phase` (the rolling part's in a swing, the claw's in a
-  // push) is now, from B, in C.
-  Eigen::Vector3d MeasuredContact(const RobotState& state, int i, LegPhase phase) {
+  // Where leg i's swing point (the skate's rolling part's contact) is now, from B, in C.
+  Eigen::Vector3d MeasuredSwingPoint(const RobotState& state, int i) {
     const Eigen::Matrix3d R_IB = state.q_IB.toRotationMatrix();
     Eigen::Isometry3d X_IB = Eigen::Isometry3d::Identity();
     X_IB.linear() = R_IB;  // B at the origin: positions are from B
@@ -367,29 +364,45 @@ class SkatingPlanner final : public MotionPlanner {
     const Eigen::Isometry3d X_IF = model_->FramePose(data_, model_->legs()[i].foot_frame);
     TerrainPlane through_b = state.terrain;
     through_b.offset = 0.0;
-    const Eigen::Vector3d p_BWi_I = skate_->ComputeContact(X_IF, R_IB, through_b, phase).p_IWi_I;
+    const Eigen::Vector3d p_BWi_I =
+        skate_->ComputeContact(X_IF, R_IB, through_b, LegPhase::kSwing).p_IWi_I;
     return state.R_IC.transpose() * p_BWi_I;
   }
 
-  // Where leg i's contact point in `phase` is now relative to B, in C, on the terrain under
-  // the robot: the point the controller's spring-damper holds (vmc_controller.cc).
-  Eigen::Vector3d ContactFromTorso(const RobotState& state, int i, LegPhase phase) {
+  // The torso's kinematics at the estimated pose (for the braking legs' contacts below).
+  void UpdateKinematicsAtEstimate(const RobotState& state) {
     Eigen::Isometry3d X_IB = Eigen::Isometry3d::Identity();
     X_IB.linear() = state.q_IB.toRotationMatrix();
     X_IB.translation() = state.p_IB_I;
     model_->UpdateKinematics(X_IB, state.q, &data_);
+  }
+  // Leg i's contact point in `phase` relative to B, in C, on the terrain under the robot: the
+  // point the controller's spring-damper holds (vmc_controller.cc). Needs
+  // UpdateKinematicsAtEstimate first.
+  Eigen::Vector3d ContactFromTorso(const RobotState& state, int i, LegPhase phase) const {
     const Eigen::Isometry3d X_IF = model_->FramePose(data_, model_->legs()[i].foot_frame);
     const Eigen::Vector3d p_IWi_I =
-        skate_->ComputeContact(X_IF, X_IB.linear(), state.terrain, phase).p_IWi_I;
+        skate_->ComputeContact(X_IF, state.q_IB.toRotationMatrix(), state.terrain, phase).p_IWi_I;
     return state.R_IC.transpose() * (p_IWi_I - state.p_IB_I);
   }
-
-  // How far leg i's claw is above the ground its rolling part stands on (m, along the terrain
-  // normal): the estimator's test of a claw down (ekf_estimator.cc, claw_detection geometry).
-  double ClawHeight(const RobotState& state, int i) {
-    const Eigen::Vector3d claw = ContactFromTorso(state, i, LegPhase::kPush);
-    const Eigen::Vector3d rolling = ContactFromTorso(state, i, LegPhase::kStance);
-    return state.terrain.n_I.dot(state.R_IC * (claw - rolling));
+  // The two braking legs' contact x in `phase` (the rolling part's, the claw's), one
+  // kinematics update for both.
+  void BrakingContactsX(const RobotState& state, LegPhase phase, double x[2]) {
+    UpdateKinematicsAtEstimate(state);
+    for (int k = 0; k < 2; ++k) x[k] = ContactFromTorso(state, brake_.leg(k), phase).x();
+  }
+  // How far the higher of the two braking claws is above the ground its rolling part stands on
+  // (m, along the terrain normal): the estimator's test of a claw down (ekf_estimator.cc,
+  // claw_detection geometry).
+  double HighestBrakingClaw(const RobotState& state) {
+    UpdateKinematicsAtEstimate(state);
+    double highest = -std::numeric_limits<double>::infinity();
+    for (int k = 0; k < 2; ++k) {
+      const Eigen::Vector3d claw = ContactFromTorso(state, brake_.leg(k), LegPhase::kPush);
+      const Eigen::Vector3d rolling = ContactFromTorso(state, brake_.leg(k), LegPhase::kStance);
+      highest = std::max(highest, state.terrain.n_I.dot(state.R_IC * (claw - rolling)));
+    }
+    return highest;
   }
 
   static Eigen::Vector3d HeadingOnTerrain(double heading, const Eigen::Vector3d& n_I) {
@@ -465,8 +478,6 @@ class SkatingPlanner final : public MotionPlanner {
       if (choice[backward] == "off") continue;
       const char* name = backward ? "backward_brake" : "brake";
       const double direction = backward ? 1.0 : -1.0;
-      double found[4];
-      bool all = true;
       for (int leg : backward ? front_ : hind_) {
         // Down to the ground (no clearance): on the shipped skates the claw barely gets lower
         // with more travel (a skate pitched further lifts it again), so this is where it bites.
@@ -488,16 +499,13 @@ class SkatingPlanner final : public MotionPlanner {
                        "%s:%d: skating planner: %s %s; it coasts to a stop (set %s to "
                        "off to say so)\n",
                        p.file().c_str(), p.line(), name, what, name);
-          all = false;
+          // Both legs of the pair brake or neither (Available).
           break;
         }
-        found[leg] = std::max(d + direction * com_forward_, 0.0);
+        offset[backward][leg] = std::max(d + direction * com_forward_, 0.0);
       }
-      if (!all) continue;
-      for (int leg : backward ? front_ : hind_) offset[backward][leg] = found[leg];
     }
     brake_.Configure(b, x0, hind_, front_, offset);
-    brake_enabled_ = brake_.Available(false) || brake_.Available(true);
   }
 
   // Plans the leg splines of a segment that starts now.
@@ -552,12 +560,11 @@ class SkatingPlanner final : public MotionPlanner {
         // not from the ground: after a push it is up by the skate's pitch onto its claw, and a
         // swing from the ground drove the claw on into it.
         // (At most the apex: a skate already that high rises no further before it comes down.)
-        const double swing_z0 =
-            swing_from_measured_height_
-                ? std::min(MeasuredContact(state, active_leg_, LegPhase::kSwing).z() -
-                               nominal_p_BWi_[active_leg_].z(),
-                           swing_height_)
-                : 0.0;
+        const double swing_z0 = swing_from_measured_height_
+                                    ? std::min(MeasuredSwingPoint(state, active_leg_).z() -
+                                                   nominal_p_BWi_[active_leg_].z(),
+                                               swing_height_)
+                                    : 0.0;
         {
           // The turn drags a stance skate sideways in B at -(x_P - x_G)·ω; over its stance
           // (two half-cycles less the swing) it should pass through nominal halfway.
@@ -594,7 +601,6 @@ class SkatingPlanner final : public MotionPlanner {
   GaitTiming timing_;
   StepTurn step_turn_;
   ClawBrake brake_;
-  bool brake_enabled_{true};
   bool brake_refused_{false};
   int rolling_direction_{0};  // sign of the torso's speed along the heading beyond brake_speed
   double rolling_since_{
