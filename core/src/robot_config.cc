@@ -85,6 +85,29 @@ SkateMount ReadMount(const std::string& file, const tinyxml2::XMLElement& e, Ska
   return base;
 }
 
+// <payload mass="M" xyz="X Y Z" size="S"/>: mass and position required, the edge optional.
+PayloadSpec ReadPayload(const std::string& file, const tinyxml2::XMLElement& e) {
+  xml::CheckAttributes(file, e, {"mass", "xyz", "size"});
+  xml::CheckChildren(file, e, {});
+  PayloadSpec p;
+  p.line = e.GetLineNum();
+  p.mass = xml::RequiredDouble(file, e, "mass", 0.0, 1000.0);
+  if (!(p.mass > 0.0)) xml::Fail(file, e, "attribute 'mass': expected a mass > 0 kg");
+  const Eigen::VectorXd xyz = ParseNumbers(file, e, "xyz");
+  if (xyz.size() != 3) {
+    xml::Fail(file, e,
+              "attribute 'xyz': expected 3 numbers (the payload's centre in the base frame, m), "
+              "got " +
+                  std::to_string(xyz.size()));
+  }
+  p.p_BP_B = xyz;
+  if (p.p_BP_B.norm() > 2.0) {
+    xml::Fail(file, e, "attribute 'xyz': expected a centre within 2 m of the base frame");
+  }
+  p.size = xml::OptionalDouble(file, e, "size", 0.2, 0.0, 2.0);
+  return p;
+}
+
 // One optional numeric attribute of a spec element: its name, where it goes, its range.
 struct SpecField {
   const char* attribute;
@@ -239,7 +262,7 @@ RobotConfig LoadRobotConfig(const std::string& path) {
   xml::CheckAttributes(file, root, {"name", "format"});
   xml::CheckChildren(file, root,
                      {"urdf", "legs", "rates", "dds", "sensors", "actuators", "setup_check",
-                      "teleop", "ros2", "skate", "estimator", "planner", "controller"});
+                      "teleop", "ros2", "payload", "skate", "estimator", "planner", "controller"});
   config.name = xml::RequiredString(file, root, "name");
   const std::string format = xml::RequiredString(file, root, "format");
   if (format != "1")
@@ -331,6 +354,11 @@ RobotConfig LoadRobotConfig(const std::string& path) {
               {"standing_effort_fraction", &c.standing_effort_fraction, 0.01, 1.0},
               {"push_effort_fraction", &c.push_effort_fraction, 0.01, 1.0}});
     c.line = check->GetLineNum();
+  }
+
+  // One rigid load (several are one: their total mass at their common centre).
+  if (const tinyxml2::XMLElement* payload = xml::Child(file, root, "payload", false)) {
+    config.payload = ReadPayload(file, *payload);
   }
 
   config.skate = ReadPlugin(file, root, "skate", "model");

@@ -373,7 +373,7 @@ RobotModel RobotModel::FromUrdf(const std::string& file, const std::vector<LegCo
   }
 
   for (const FrameMass& m : extra_masses) {
-    const int f = find_frame(m.frame);
+    const int f = m.frame.empty() ? 0 : find_frame(m.frame);  // frames_[0]: the root link
     if (f < 0)
       throw ConfigError(file, 0, "", "cannot mount a mass on unknown frame '" + m.frame + "'");
     const RobotFrame& frame = model.frames_[f];

@@ -18,6 +18,18 @@ std::vector<FrameMass> SkateMasses(const SkateGeometry& geometry,
   return masses;
 }
 
+std::vector<FrameMass> PayloadMasses(const PayloadSpec& p) {
+  if (!(p.mass > 0.0)) return {};
+  const double i = p.mass * p.size * p.size / 6.0;  // a solid cube about its centre
+  return {{"", p.mass, p.p_BP_B, i * Eigen::Matrix3d::Identity()}};
+}
+
+std::vector<FrameMass> ModelMasses(const SkateGeometry& geometry, const RobotConfig& config) {
+  std::vector<FrameMass> masses = SkateMasses(geometry, config.legs);
+  for (FrameMass& m : PayloadMasses(config.payload)) masses.push_back(std::move(m));
+  return masses;
+}
+
 std::vector<Eigen::Vector3d> NominalContactPoints(const RobotModel& model,
                                                   const SkateModel& skate) {
   RobotData data = model.MakeData();
@@ -120,7 +132,7 @@ ConfiguredRobot ConfigureRobot(const RobotConfig& config, PluginLoader& loader, 
 
   robot.skate = CreateAndConfigure<SkateModel>(loader, c.skate, c, context);
   robot.model = std::make_unique<RobotModel>(
-      RobotModel::FromUrdf(c.urdf_file, c.legs, SkateMasses(robot.skate->Geometry(), c.legs)));
+      RobotModel::FromUrdf(c.urdf_file, c.legs, ModelMasses(robot.skate->Geometry(), c)));
   if (parts == RobotParts::kSkateOnly) return robot;
 
   context.model = robot.model.get();

@@ -27,6 +27,7 @@ namespace {
   X(friction_in_use)                \
   X(link_mass_scale)                \
   X(payload_mass)                   \
+  X(declared_payload_mass)          \
   X(ideal_sensors)                  \
   X(wheel_encoders)                 \
   X(odometry_rate_hz)               \
@@ -35,6 +36,7 @@ namespace {
 
 #define SKATE_HOST_SUMMARY_FIELDS(X)  \
   X(ticks)                            \
+  X(model_mass)                       \
   X(compute_p50_us)                   \
   X(compute_p99_us)                   \
   X(compute_max_us)                   \

@@ -147,6 +147,7 @@ evaluation::HostSummary MakeHostSummary(const ControlLoop& loop, const LoopTimin
                                         const LoopResult& result, int exit_code) {
   evaluation::HostSummary s;
   s.ticks = timing.compute.count();
+  s.model_mass = loop.robot().model->total_mass();
   s.compute_p50_us = timing.compute.Quantile(0.5) * 1e6;
   s.compute_p99_us = timing.compute.Quantile(0.99) * 1e6;
   s.compute_max_us = timing.compute.max() * 1e6;

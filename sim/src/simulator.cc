@@ -22,8 +22,8 @@ namespace skate::sim {
 
 SimRobotDescription SimRobotDescription::FromConfig(const RobotConfig& config,
                                                     const SkateGeometry& skate) {
-  return SimRobotDescription{config.urdf_file, config.legs, skate, config.file,
-                             config.skate.params.line()};
+  return SimRobotDescription{config.urdf_file,           config.legs,    skate, config.file,
+                             config.skate.params.line(), config.payload};
 }
 
 namespace {
@@ -39,6 +39,12 @@ btScalar MinFriction(const btCollisionObject* a, const btCollisionObject* b) {
   return std::min(a->getFriction(), b->getFriction());
 }
 btScalar ZeroRestitution(const btCollisionObject*, const btCollisionObject*) { return 0; }
+
+// The declared payload rides on the base body in both models (the controller knows it).
+std::vector<FrameMass> WithPayload(std::vector<FrameMass> masses, const PayloadSpec& payload) {
+  for (FrameMass& m : PayloadMasses(payload)) masses.push_back(std::move(m));
+  return masses;
+}
 
 std::vector<FrameMass> RigidMountMasses(const SkateGeometry& skate,
                                         const std::vector<LegConfig>& legs) {
@@ -114,9 +120,11 @@ Simulator::Simulator(const SimRobotDescription& robot, const WorldDescription& w
   }
   dt_ = 1.0 / options.physics_hz;
   model_ = std::make_unique<RobotModel>(
-      RobotModel::FromUrdf(robot.urdf_file, robot.legs, SkateMasses(robot.skate, robot.legs)));
+      RobotModel::FromUrdf(robot.urdf_file, robot.legs,
+                           WithPayload(SkateMasses(robot.skate, robot.legs), robot.payload)));
   const RobotModel rigid_model =
-      RobotModel::FromUrdf(robot.urdf_file, robot.legs, RigidMountMasses(robot.skate, robot.legs));
+      RobotModel::FromUrdf(robot.urdf_file, robot.legs,
+                           WithPayload(RigidMountMasses(robot.skate, robot.legs), robot.payload));
 
   gCalculateCombinedFrictionCallback = &MinFriction;
   gCalculateCombinedRestitutionCallback = &ZeroRestitution;

@@ -74,6 +74,28 @@ TEST(Stance, PointFeetStandFiveSecondsWithoutDrifting) {
   EXPECT_TRUE(sim.velocity_monitor().NeverBound());
 }
 
+// A payload the robot config declares rides on the Bullet robot's base as on the controller's
+// model: the two masses agree and the ground carries it.
+TEST(Stance, DeclaredPayloadIsSimulatedAndCarried) {
+  const double bare_mass = LoadTestRobot(SourcePath(kPointFeet)).robot.model->total_mass();
+  RobotConfig config = LoadRobotConfig(SourcePath(kPointFeet));
+  config.payload = {10.0, Eigen::Vector3d(0.05, 0.0, 0.08), 0.2, 0};
+  PluginLoader loader({SKATE_PLUGIN_BUILD_DIR});
+  const ConfiguredRobot robot = ConfigureRobot(config, loader, RobotParts::kSkateOnly);
+  Simulator sim(SimRobotDescription::FromConfig(robot.config, robot.skate->Geometry()),
+                WorldDescription::Flat(), test::QuietOptions());
+  EXPECT_NEAR(robot.model->total_mass() - bare_mass, 10.0, 1e-9);
+  EXPECT_NEAR(sim.total_mass(), robot.model->total_mass(), 1e-9);
+  EXPECT_NEAR(sim.model().total_mass(), robot.model->total_mass(), 1e-12);
+  sim.SetCommand(test::StanceCommand(sim.model()));
+  RunFor(&sim, 3.0);
+  const GroundTruth& gt = sim.ground_truth();
+  Report("declared_payload_ground_force_n", gt.f_contact_I.z());
+  // Within 2 % of the loaded weight (as the bare stance's test): 10 kg is 98 N, 8 times that.
+  EXPECT_NEAR(gt.f_contact_I.z(), sim.total_mass() * kG, 0.02 * sim.total_mass() * kG);
+  for (const LegGroundTruth& leg : gt.legs) EXPECT_TRUE(leg.in_contact);
+}
+
 TEST(Stance, PassiveWheelsStandFiveSecondsRollingLittle) {
   const test::TestRobot t = LoadTestRobot(SourcePath(kWheels));
   Simulator sim(t.Description(), WorldDescription::Flat(), test::QuietOptions());

@@ -1,7 +1,7 @@
 # `skate sweep` (docs/sweep.md, docs/cluster.md). The runs are in process (no DDS domains) and
 # two at a time; label regression so that the sanitizer tree (unit, integration) does not
 # repeat them.
-foreach(mode maps shards dims)
+foreach(mode maps shards dims payload)
   add_test(NAME regression.sweep_${mode}
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/sweep_local.sh $<TARGET_FILE:skate>
                    ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR}/report/sweep_${mode} ${mode})

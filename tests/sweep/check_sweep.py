@@ -9,6 +9,10 @@ check_sweep.py same A B        A/sweep.csv and B/sweep.csv hold the same rows (s
                                equals B/summary.md.
 check_sweep.py k8s FILE N      FILE is a Kubernetes List: an Indexed Job of N completions whose
                                command reads JOB_COMPLETION_INDEX, and a merge Job.
+check_sweep.py payload DIR     the payload_mass x payload_declared sweep: a declared payload is
+                               in the controller's model (the host's model mass) and in the
+                               simulated robot, an undeclared one only in the latter; with the
+                               load known, the torso's height is tracked better.
 check_sweep.py dims DIR        every job of the speed x yaw_rate x planner/swing_height x incline
                                sweep ran what its row says: its plan's forward speed and yaw rate
                                once skating, its hind swing's apex above the stance, its world's
@@ -223,6 +227,52 @@ def check_dims(out):
     print("dims: every job ran what its row says")
 
 
+def check_payload(out):
+    rows = list(csv.DictReader(open(out + "/sweep.csv")))
+    if len(rows) != 8:
+        fail("%d rows, expected 8" % len(rows))
+    bare = [json.load(open("%s/runs/job_%06d/sim_summary.json" % (out, int(r["job"]))))["total_mass"]
+            for r in rows if float(r["payload_mass"]) == 0.0]
+    if len(bare) != 4 or max(bare) - min(bare) > 1e-9:
+        fail("the unloaded jobs' simulated masses differ: %s" % bare)
+    bare = bare[0]
+    height_rms = {0: [], 1: []}
+    for row in rows:
+        job = "%s/runs/job_%06d" % (out, int(row["job"]))
+        mass, declared = float(row["payload_mass"]), int(float(row["payload_declared"]))
+        sim = json.load(open(job + "/sim_summary.json"))
+        host = json.load(open(job + "/host_summary.json"))
+        robot = open(job + "/robot.xml").read()
+        has_element = '<payload mass="%s" xyz="%s 0 %s"/>' % (
+            row["payload_mass"], row["payload_x"], row["payload_z"]) in robot
+        if has_element != (declared == 1 and mass > 0):
+            fail("%s/robot.xml: <payload> %s, the row asks mass %s declared %d"
+                 % (job, "present" if has_element else "absent", mass, declared))
+        expect = {
+            "simulated mass": (sim["total_mass"], bare + mass),
+            "unknown payload": (sim["payload_mass"], mass * (1 - declared)),
+            "declared payload": (sim["declared_payload_mass"], mass * declared),
+            "controller's model mass": (host["model_mass"], bare + mass * declared),
+        }
+        for what, (got, want) in expect.items():
+            if abs(got - want) > 1e-9:
+                fail("%s: %s %.6f kg, expected %.6f" % (job, what, got, want))
+        if row["pass"] != "1":
+            fail("%s failed: %s" % (job, row["failed"]))
+        if mass > 0:
+            height_rms[declared].append(float(row["height_tracking_rms"]))
+        print("job %s: payload %.1f kg %s: model %.3f kg, simulated %.3f kg, height rms %.4f m"
+              % (row["job"], mass, "declared" if declared else "unknown", host["model_mass"],
+                 sim["total_mass"], float(row["height_tracking_rms"])))
+    known, unknown = (sum(height_rms[d]) / len(height_rms[d]) for d in (1, 0))
+    print("loaded: height tracking rms %.4f m known, %.4f m unknown (ratio %.2f)"
+          % (known, unknown, known / unknown))
+    if not known < unknown:
+        fail("the controller that knows the payload tracks its height no better (%.4f >= %.4f m)"
+             % (known, unknown))
+    print("payload: the declared payload is the controller's, the unknown one only the simulator's")
+
+
 if __name__ == "__main__":
     if sys.argv[1] == "maps":
         check_maps(sys.argv[2])
@@ -230,6 +280,8 @@ if __name__ == "__main__":
         check_same(sys.argv[2], sys.argv[3])
     elif sys.argv[1] == "k8s":
         check_k8s(sys.argv[2], int(sys.argv[3]))
+    elif sys.argv[1] == "payload":
+        check_payload(sys.argv[2])
     elif sys.argv[1] == "dims":
         check_dims(sys.argv[2])
     else:

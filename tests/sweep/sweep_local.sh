@@ -8,6 +8,9 @@
 #   dims:   commanded speed x yaw rate x planner/swing_height x incline (16 jobs): each job ran
 #           what its row says (its plan's commands and swing apex, its world's slope); an
 #           unknown plugin parameter is refused before any job runs.
+#   payload: 0 and 5 kg, declared to the controller's model or unknown to it, 2 seeds: each job's
+#           model and simulated masses, and the known load's better height tracking; a 10 kg
+#           declared payload is refused by skate check (the front legs cannot push it).
 set -euo pipefail
 skate=$1 src=$2 out=$3 mode=$4
 here=$(cd "$src/tests/sweep" && pwd)
@@ -62,6 +65,27 @@ dims)
   grep -q "bad_param.xml:3: planner/no_such_param: .*unknown parameter; this plugin reads" \
     "$out/bad_param.err" || { cat "$out/bad_param.err"; exit 1; }
   if find "$out/bad_param/runs" -name 'job_*' | grep -q .; then echo "FAIL: jobs ran"; exit 1; fi
+  ;;
+payload)
+  timeout 300 "$skate" sweep "$here/payload_sweep.xml" -j 2 -o "$out/payload"
+  python3 "$here/check_sweep.py" payload "$out/payload"
+  # The set-up check sees a declared payload: 10 kg is more than the front legs can push with.
+  job=$(awk -F, 'NR > 1 && $2 == 5 && $3 == 1 { print $1; exit }' "$out/payload/sweep.csv")
+  sed 's/<payload mass="5"/<payload mass="10"/' \
+    "$out/payload/runs/job_$(printf %06d "$job")/robot.xml" >"$out/heavy.xml"
+  if "$skate" check "$out/heavy.xml" >"$out/heavy.out" 2>&1; then
+    echo "FAIL: skate check accepts a declared 10 kg payload"; cat "$out/heavy.out"; exit 1
+  fi
+  grep -q "joint 'LF_HFE' push torque / effort limit" "$out/heavy.out" || { cat "$out/heavy.out"; exit 1; }
+  cat "$out/heavy.out"
+  # payload_declared is 0 or 1.
+  bad=$out/bad_declared.xml
+  printf '<skate_sweep name="x" format="1">\n  <scenario file="%s"/>\n  <parameter name="payload_declared" values="0 0.5"/>\n</skate_sweep>\n' "$here/short_skate.xml" >"$bad"
+  if "$skate" sweep "$bad" -o "$out/bad_declared" 2>"$out/bad_declared.err"; then
+    echo "FAIL: payload_declared 0.5 ran"; exit 1
+  fi
+  grep -q "bad_declared.xml:3: parameter 'payload_declared': expected values 0 .* or 1 (declared), got 0.5" \
+    "$out/bad_declared.err" || { cat "$out/bad_declared.err"; exit 1; }
   ;;
 k8s)
   "$skate" sweep "$here/small_sweep.xml" --k8s --shards 3 -j 1 -o "$out/k8s_sweep" >/dev/null

@@ -212,6 +212,65 @@ TEST_F(ConfigTest, ConfigureRobotBuildsEverything) {
   EXPECT_NEAR(robot.model->total_mass(), 30.428 + 4 * robot.skate->Geometry().TotalMass(), 1e-9);
 }
 
+// A declared payload is part of the controller's model: its mass on the base body, at its place.
+TEST_F(ConfigTest, DeclaredPayloadIsInTheRobotModel) {
+  PluginLoader loader({SKATE_PLUGIN_BUILD_DIR});
+  const ConfiguredRobot bare =
+      ConfigureRobot(LoadRobotConfig(Write(GoodConfig())), loader, RobotParts::kAll);
+  EXPECT_EQ(bare.config.payload.mass, 0.0);
+  const std::string text = With(GoodConfig(), "  <skate model",
+                                "  <payload mass=\"12\" xyz=\"0.05 -0.02 0.08\"/>\n  <skate model");
+  RobotConfig config = LoadRobotConfig(Write(text));
+  EXPECT_EQ(config.payload.line, 12);          // where <skate> was
+  EXPECT_DOUBLE_EQ(config.payload.size, 0.2);  // the default edge
+  EXPECT_EQ(
+      LoadRobotConfig(Write(With(text, "/>\n  <skate", " size=\"0.1\"/>\n  <skate"))).payload.size,
+      0.1);
+  const ConfiguredRobot loaded = ConfigureRobot(config, loader, RobotParts::kAll);
+  const RobotModel& a = *bare.model;
+  const RobotModel& b = *loaded.model;
+  EXPECT_NEAR(b.total_mass() - a.total_mass(), 12.0, 1e-9);
+  EXPECT_NEAR(b.bodies()[0].mass - a.bodies()[0].mass, 12.0, 1e-9);  // on the base body
+  // The centre of mass moves by the payloads' first moment about the bare robot's.
+  RobotData da = a.MakeData(), db = b.MakeData();
+  const Eigen::VectorXd q = a.NominalJointPositions();
+  a.UpdateKinematics(Eigen::Isometry3d::Identity(), q, &da);
+  b.UpdateKinematics(Eigen::Isometry3d::Identity(), q, &db);
+  const Eigen::Vector3d expected =
+      (a.total_mass() * a.CenterOfMass(da) + 12.0 * config.payload.p_BP_B) / b.total_mass();
+  EXPECT_TRUE(b.CenterOfMass(db).isApprox(expected, 1e-12));
+  // The gravity it adds is the controller's to carry: 12 kg more at the base.
+  Eigen::VectorXd ga(a.num_velocities()), gb(b.num_velocities());
+  const Eigen::Vector3d g_I(0, 0, -9.81);
+  a.GravityGeneralizedForce(da, g_I, ga);
+  b.GravityGeneralizedForce(db, g_I, gb);
+  EXPECT_NEAR(gb(2) - ga(2), -12.0 * 9.81, 1e-9);
+}
+
+TEST_F(ConfigTest, BadPayloadNamesItsLine) {
+  auto error = [&](const std::string& payload) {
+    return std::string(
+        LoadError(With(GoodConfig(), "  <skate model", payload + "\n  <skate model")).what());
+  };
+  EXPECT_THAT(error("<payload xyz=\"0 0 0\"/>"),
+              HasSubstr(":12: <payload>: missing required attribute 'mass'"));
+  EXPECT_THAT(
+      error("<payload mass=\"-1\" xyz=\"0 0 0\"/>"),
+      HasSubstr("attribute 'mass': expected a number in [0.000000, 1000.000000], got '-1'"));
+  EXPECT_THAT(error("<payload mass=\"0\" xyz=\"0 0 0\"/>"),
+              HasSubstr("attribute 'mass': expected a mass > 0 kg"));
+  EXPECT_THAT(error("<payload mass=\"2\" xyz=\"0 0\"/>"),
+              HasSubstr("attribute 'xyz': expected 3 numbers (the payload's centre in the base "
+                        "frame, m), got 2"));
+  EXPECT_THAT(error("<payload mass=\"2\" xyz=\"3 0 0\"/>"),
+              HasSubstr("expected a centre within 2 m of the base frame"));
+  EXPECT_THAT(error("<payload mass=\"2\" xyz=\"0 0 0\" colour=\"red\"/>"),
+              HasSubstr("<payload>: unknown attribute 'colour'"));
+  EXPECT_THAT(error("<payload mass=\"2\" xyz=\"0 0 0\"/>\n  <payload mass=\"1\" xyz=\"0 0 0\"/>"),
+              HasSubstr(":13: <payload>: duplicate element; expected one <payload> inside "
+                        "<skate_robot>"));
+}
+
 TEST(ParameterReader, TypedAccessorsAndErrors) {
   const ParameterReader p = ParameterReader::FromXmlString(
       "<x>\n<param name=\"a\" value=\"1.5\"/>\n<param name=\"n\" value=\"3\"/>\n"

@@ -110,10 +110,15 @@ const std::vector<SweepParameterKind>& SweepParameterKinds() {
   static const std::vector<SweepParameterKind> kinds = {
       {"friction_scale", "every contact's friction coefficient x (skate run --friction-scale)"},
       {"link_mass_scale", "every body's mass x, unknown to the controller (--link-mass-scale)"},
-      {"payload_mass", "kg on the torso, unknown to the controller (--payload M X Y Z)"},
+      {"payload_mass",
+       "kg on the torso, unknown to the controller (--payload M X Y Z) unless "
+       "payload_declared is 1"},
       {"payload_x", "m, the payload's position in B"},
       {"payload_y", "m"},
       {"payload_z", "m"},
+      {"payload_declared",
+       "0 or 1: 1 declares the payload to the controller's model (a <payload> in the job's "
+       "robot config copy, not --payload)"},
       {"initial_yaw", "degrees, the torso's heading at t = 0 (--initial-yaw)"},
       {"speed", "m/s, the forward speed of every command that moves (the job's scenario copy)"},
       {"yaw_rate", "rad/s, of every command that moves or turns (the job's scenario copy)"},
@@ -180,6 +185,16 @@ SweepSpec LoadSweepSpec(const std::string& path) {
       if (q.name == p.name) Fail(path, p.line, "parameter '" + p.name + "' given twice");
     }
     p.values = ValuesOf(path, e);
+    if (p.name == "payload_declared") {
+      for (double v : p.values) {
+        if (v != 0.0 && v != 1.0) {
+          Fail(path, p.line,
+               "parameter 'payload_declared': expected values 0 (unknown to the controller) or 1 "
+               "(declared), got " +
+                   FormatValue(v));
+        }
+      }
+    }
     spec.parameters.push_back(p);
   }
   if (spec.parameters.empty()) Fail(path, root->GetLineNum(), "expected at least one <parameter>");
@@ -237,6 +252,7 @@ std::string FormatValue(double v) {
 std::vector<std::string> RunOptionsOf(const SweepSpec& spec, const SweepJob& job) {
   std::vector<std::string> out = {"--seed", std::to_string(job.seed)};
   double payload[4] = {0.0, 0.0, 0.0, 0.0};
+  bool declared = false;  // then the job's robot config copy carries it (sweep_variant.h)
   for (std::size_t i = 0; i < spec.parameters.size(); ++i) {
     const std::string& name = spec.parameters[i].name;
     const std::string value = FormatValue(job.values[i]);
@@ -254,9 +270,11 @@ std::vector<std::string> RunOptionsOf(const SweepSpec& spec, const SweepJob& job
       payload[2] = job.values[i];
     } else if (name == "payload_z") {
       payload[3] = job.values[i];
+    } else if (name == "payload_declared") {
+      declared = job.values[i] == 1.0;
     }
   }
-  if (payload[0] > 0.0) {
+  if (payload[0] > 0.0 && !declared) {
     out.push_back("--payload");
     for (double v : payload) out.push_back(FormatValue(v));
   }

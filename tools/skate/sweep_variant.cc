@@ -63,7 +63,9 @@ void LoadCopy(const std::string& path, bool* loaded, tinyxml2::XMLDocument* doc)
 }  // namespace
 
 bool IsVariantParameter(const std::string& name) {
-  if (name == "speed" || name == "yaw_rate" || name == "incline") return true;
+  if (name == "speed" || name == "yaw_rate" || name == "incline" || name == "payload_declared") {
+    return true;
+  }
   const size_t slash = name.find('/');
   if (slash == std::string::npos || slash + 1 >= name.size()) return false;
   const std::string part = name.substr(0, slash);
@@ -92,8 +94,14 @@ std::string WriteJobScenario(const SweepSpec& spec, const SweepJob& job,
          "a sweep that edits the scenario needs its <robot config> and <world file>");
   }
   double initial_yaw = 0.0;
+  double payload[4] = {0.0, 0.0, 0.0, 0.0};  // kg, then m in B
   for (std::size_t i = 0; i < spec.parameters.size(); ++i) {
-    if (spec.parameters[i].name == "initial_yaw") initial_yaw = job.values[i];
+    const std::string& name = spec.parameters[i].name;
+    if (name == "initial_yaw") initial_yaw = job.values[i];
+    if (name == "payload_mass") payload[0] = job.values[i];
+    if (name == "payload_x") payload[1] = job.values[i];
+    if (name == "payload_y") payload[2] = job.values[i];
+    if (name == "payload_z") payload[3] = job.values[i];
   }
 
   tinyxml2::XMLDocument robot_doc, world_doc;
@@ -126,6 +134,22 @@ std::string WriteJobScenario(const SweepSpec& spec, const SweepJob& job,
         Fail(spec.scenario, commands ? commands->GetLineNum() : root->GetLineNum(),
              "the sweep varies " + name + ", but no command of the scenario moves" +
                  (name == "yaw_rate" ? " or turns" : ""));
+      }
+    } else if (name == "payload_declared") {
+      const std::string robot_file = robot->Attribute("config");
+      LoadCopy(robot_file, &robot_edited, &robot_doc);
+      tinyxml2::XMLElement* r = robot_doc.RootElement();
+      if (!r) Fail(robot_file, 1, "no root element");
+      if (value == 1.0 && payload[0] > 0.0) {
+        if (const tinyxml2::XMLElement* had = r->FirstChildElement("payload")) {
+          Fail(robot_file, had->GetLineNum(),
+               "the sweep declares its payload, but the robot config declares one already");
+        }
+        tinyxml2::XMLElement* p = r->InsertNewChildElement("payload");
+        p->SetAttribute("mass", FormatValue(payload[0]).c_str());
+        p->SetAttribute("xyz", (FormatValue(payload[1]) + " " + FormatValue(payload[2]) + " " +
+                                FormatValue(payload[3]))
+                                   .c_str());
       }
     } else if (name == "incline") {
       const std::string world_file = world->Attribute("file");

@@ -13,6 +13,9 @@
 //               (downhill when negative); a world without a flat <ground> is refused
 //   PART/NAME   the <param name="NAME"> of the robot config's <PART> element (estimator, planner,
 //               controller, skate), set or added, e.g. planner/swing_height
+//   payload_declared  1: the job's payload (payload_mass at payload_x/y/z) is a <payload> of
+//               the robot config, known to the controller's model, instead of skate run's
+//               --payload; 0: the --payload (the robot config's copy is written all the same)
 
 #include <string>
 

@@ -32,6 +32,14 @@ enum class RobotParts { kSkateOnly, kAll };
 SKATE_API std::vector<FrameMass> SkateMasses(const SkateGeometry& geometry,
                                              const std::vector<LegConfig>& legs);
 
+// The robot config's declared payload (<payload>) as a mass on the base, a solid cube; none
+// when its mass is 0.
+SKATE_API std::vector<FrameMass> PayloadMasses(const PayloadSpec& payload);
+
+// Every mass the robot model carries beyond the URDF's: the skates and the declared payload.
+SKATE_API std::vector<FrameMass> ModelMasses(const SkateGeometry& geometry,
+                                             const RobotConfig& config);
+
 // Each leg's contact point p_BWi_B in the nominal stance, base level over flat ground (the
 // planners' reference footprint; the nominal torso height is minus the lowest z).
 SKATE_API std::vector<Eigen::Vector3d> NominalContactPoints(const RobotModel& model,

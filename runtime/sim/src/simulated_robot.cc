@@ -277,6 +277,7 @@ evaluation::SimSummary MakeSimSummary(const Simulation& s, std::int64_t steps, d
   out.friction_in_use = sim.DescribeFriction();
   out.link_mass_scale = s.options.link_mass_scale;
   out.payload_mass = s.options.payload.mass;
+  out.declared_payload_mass = s.config.payload.mass;
   out.ideal_sensors = s.options.sensors.ideal;
   out.wheel_encoders = sim.sensors().wheel_encoders() != 0;
   out.odometry_rate_hz = s.odometry.rate_hz;

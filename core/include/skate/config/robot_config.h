@@ -19,6 +19,8 @@
 //     </sensors>
 //     <actuators command_latency_steps="3" torque_time_constant="0.0025" .../>  optional
 //     <setup_check claw_clearance="0.005" .../>  optional: the bounds of skate/setup_check.h
+//     <payload mass="2.5" xyz="0.05 0 0.08" size="0.2"/>  optional, at most one: a load the
+//                                                        robot carries, known to its model
 //     <skate model="skate::WheelSkate"> <param .../> </skate>
 //     <estimator class="skate::GroundTruthEstimator"/>
 //     <planner class="..."/>   <controller class="..."/>
@@ -83,6 +85,16 @@ struct Ros2Spec {
   int line{0};
 };
 
+// A payload on the torso that the controller's model knows (<payload>): a solid cube rigidly
+// on the base B, in the robot model (and so in the simulated robot) as part of the base body.
+// A payload the controller does not know is the simulator's (skate run --payload).
+struct PayloadSpec {
+  double mass{0.0};                                 // kg, > 0 when declared; 0: none
+  Eigen::Vector3d p_BP_B{Eigen::Vector3d::Zero()};  // m, its centre of mass in B (xyz)
+  double size{0.2};                                 // m, the cube's edge: its inertia
+  int line{0};  // of <payload>, 0 when absent
+};
+
 struct LegConfig {
   std::string name;
   std::string foot_frame;
@@ -117,9 +129,10 @@ struct RobotConfig {
   SensorSpec sensors;      // <sensors>: ANYmal-class defaults
   ActuatorSpec actuators;  // <actuators>
   // Appended (the plugin ABI's layout of the fields above is unchanged):
-  TeleopSpec teleop;         // <teleop>
-  Ros2Spec ros2;             // <ros2>
-  bool dds_insecure{false};  // <dds insecure="true">: a "lan" profile without DDS-Security
+  TeleopSpec teleop;                  // <teleop>
+  Ros2Spec ros2;                      // <ros2>
+  bool dds_insecure{false};           // <dds insecure="true">: a "lan" profile without DDS-Security
+  PayloadSpec payload;  // <payload>; mass 0 when absent
 
   int physics_steps_per_control() const;
 };

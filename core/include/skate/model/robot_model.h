@@ -22,7 +22,7 @@ struct LegConfig;
 
 // Mass added rigidly to a frame (e.g. a skate on a foot), with its COM S and inertia in F.
 struct FrameMass {
-  std::string frame;
+  std::string frame;  // empty: the floating base B (the URDF's root link)
   double mass{0.0};
   Eigen::Vector3d p_FS_F{Eigen::Vector3d::Zero()};
   Eigen::Matrix3d I_S_F{Eigen::Matrix3d::Zero()};  // about S, kg·m²

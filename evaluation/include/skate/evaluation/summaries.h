@@ -39,7 +39,8 @@ struct SimSummary {
   double friction_scale{1.0};
   std::string friction_in_use;  // the combined coefficient of every contact pair
   double link_mass_scale{1.0};
-  double payload_mass{0.0};  // kg
+  double payload_mass{0.0};           // kg, unknown to the controller (--payload)
+  double declared_payload_mass{0.0};  // kg, the robot config's <payload>: in its model
   bool ideal_sensors{false};
   bool wheel_encoders{false};
   double odometry_rate_hz{0.0};
@@ -52,6 +53,7 @@ struct SimSummary {
 struct HostSummary {
   static constexpr const char* kFile = "host_summary.json";
   std::int64_t ticks{0};
+  double model_mass{0.0};  // kg, the controller's robot model (URDF, skates, declared payloads)
   double compute_p50_us{0.0}, compute_p99_us{0.0}, compute_max_us{0.0};  // the control tick
   double period_p50_us{0.0}, period_p99_us{0.0}, period_max_us{0.0};     // between ticks
   std::int64_t overruns{0};      // ticks whose compute exceeded the control period

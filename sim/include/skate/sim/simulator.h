@@ -47,6 +47,9 @@ struct SimRobotDescription {
   // Where the skate is declared (the robot config's <skate>), for errors about it.
   std::string config_file;
   int skate_line{0};
+  // The payload the robot config declares (<payload>): on the base body, known to the
+  // controller (mass 0: none).
+  PayloadSpec payload;
   static SimRobotDescription FromConfig(const RobotConfig& config, const SkateGeometry& skate);
 };
 
