@@ -18,3 +18,11 @@ add_test(NAME cli.view_bad_report
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/bad_report.sh ${PROJECT_BINARY_DIR}/bin
                  ${PROJECT_BINARY_DIR}/report/view_bad_report)
 set_tests_properties(cli.view_bad_report PROPERTIES LABELS unit TIMEOUT 60)
+
+# The live view (skate view --live) in the browser while a real-time robot skates: real time,
+# so alone on the machine (RUN_SERIAL); about 25 s.
+skate_test_domains(live_domain 1)
+add_test(NAME browser.live
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/live_test.sh ${PROJECT_BINARY_DIR}/bin
+                 ${PROJECT_SOURCE_DIR} ${browser_reports}/live ${live_domain})
+set_tests_properties(browser.live PROPERTIES LABELS browser TIMEOUT 150 RUN_SERIAL TRUE)

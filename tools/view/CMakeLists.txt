@@ -25,12 +25,13 @@ else()
 endif()
 
 # cpp-httplib 0.11 (Debian's libcpp-httplib-dev builds it as a library, cpp-httplib.pc):
-# skate view --serve.
+# skate view --serve and --live (Server-Sent Events).
 pkg_check_modules(HTTPLIB REQUIRED IMPORTED_TARGET cpp-httplib)
 add_library(skate_view STATIC float_encoding.cc replay_scene.cc replay_frames.cc
-            replay_writer.cc replay_server.cc run_index.cc)
+            replay_writer.cc replay_server.cc run_index.cc live_view.cc)
 target_link_libraries(skate_view PUBLIC skate::evaluation skate::sim_physics
-                      PRIVATE urdfdom::urdfdom_model PkgConfig::HTTPLIB)
+                      PRIVATE skate::transport skate::runtime urdfdom::urdfdom_model
+                              PkgConfig::HTTPLIB)
 skate_set_warnings(skate_view)
 if(TARGET skate_web_bundle)
   add_dependencies(skate_view skate_web_bundle)

@@ -3,6 +3,10 @@
 // to the timeline. One classic script (esbuild IIFE): it must run from file://, where Chromium
 // allows neither ES modules nor fetch().
 //
+// Live (data.live, skate view --live): the frames arrive as Server-Sent Events on /events, the
+// scene follows the newest one while "play" is on (pause holds it; the timeline scrubs the
+// frames kept); no plots.
+//
 // URL parameters: camera=fixed (a deterministic camera framing the whole run, no animation, the
 // torso drawn unlit in its key colour: what the browser tests measure), t=SECONDS (start time),
 // speed=X (playback speed), play=0 (start paused).
@@ -11,7 +15,7 @@ import * as THREE from 'three';
 import {OrbitControls} from 'three/examples/jsm/controls/OrbitControls.js';
 import uPlot from 'uplot';
 import 'uplot/dist/uPlot.min.css';
-import {Frames} from './frames.js';
+import {Frames, LiveFrames} from './frames.js';
 import {buildWorld} from './world.js';
 import {buildRobot} from './robot.js';
 import {buildPlots} from './plots.js';
@@ -29,12 +33,48 @@ function main() {
     console.error('skate view: window.SKATE_DATA is not defined');
     return;
   }
+  if (data.live) {
+    startLive(data, status);
+    return;
+  }
+  view(data, new Frames(data), null);
+}
+
+// The live view: waits for the first frame, then builds the page around it.
+function startLive(data, status) {
+  const frames = new LiveFrames(data);
+  const samples = [];  // [receive time (ms, performance.now()), frame time (s)]: for the tests
+  window.skateLive = {samples, rejected: 0, errors: 0};
+  status.textContent = 'live: waiting for the robot (rt/odom)…';
+  let page = null;
+  const events = new EventSource('events');
+  events.onmessage = (message) => {
+    const frame = JSON.parse(message.data);
+    if (!frames.push(frame)) {
+      ++window.skateLive.rejected;
+      console.error(`skate view --live: a frame that does not fit the robot (t = ${frame.t})`);
+      return;
+    }
+    samples.push([performance.now(), frame.t]);
+    if (samples.length > 20000) samples.splice(0, samples.length - 20000);
+    if (!page) page = view(data, frames, {status});
+    page.onFrame(frame);
+  };
+  events.onerror = () => {
+    ++window.skateLive.errors;
+    status.textContent = 'live: disconnected from skate view --live (retrying)';
+  };
+}
+
+// The page around `frames` (a Frames, or a LiveFrames with live = {status}).
+function view(data, frames, live) {
+  const status = document.getElementById('status');
   const params = new URLSearchParams(window.location.search);
   const fixed = params.get('camera') === 'fixed';
-  const frames = new Frames(data);
 
-  document.getElementById('title').textContent =
-      `${data.scenario} — ${data.robot} — ${data.pass ? 'pass' : 'FAIL'}`;
+  document.getElementById('title').textContent = live
+      ? `live — ${data.robot}`
+      : `${data.scenario} — ${data.robot} — ${data.pass ? 'pass' : 'FAIL'}`;
   const failed = document.getElementById('failed');
   failed.textContent = (data.failed || []).join('; ');
 
@@ -51,7 +91,10 @@ function main() {
   sun.position.set(3, -4, 8);
   scene.add(sun);
 
-  const bounds = frames.torsoBounds();
+  // Live: the first frame's torso and 2 m around it (where the robot will be is not known).
+  const bounds = live ? new THREE.Box3().setFromCenterAndSize(
+                            frames.torsoPosition(0), new THREE.Vector3(4, 4, 0))
+                      : frames.torsoBounds();
   const world = buildWorld(data.world, bounds);
   scene.add(world);
   const robot = buildRobot(data, {torsoColour: kTorsoColour, unlitTorso: fixed});
@@ -95,8 +138,9 @@ function main() {
   if (params.get('speed')) speedSelect.value = params.get('speed');
   followBox.checked = !fixed;
 
-  const plots = buildPlots(uPlot, data, frames, document.getElementById('plots'),
-                           (t) => setTime(t));
+  const plots = live ? {setCursor: () => {}, resize: () => {}, summary: []}
+                     : buildPlots(uPlot, data, frames, document.getElementById('plots'),
+                                  (t) => setTime(t));
   let lastTorso = null;
 
   function draw() {
@@ -123,7 +167,8 @@ function main() {
   slider.addEventListener('input', () => setTime(Number(slider.value)));
   playButton.addEventListener('click', () => {
     playing = !playing;
-    if (playing && time >= frames.t1) time = frames.t0;
+    if (live && playing) setTime(frames.t1);  // back to the newest frame
+    else if (playing && time >= frames.t1) time = frames.t0;
     playButton.textContent = playing ? 'pause' : 'play';
   });
   playButton.textContent = playing ? 'pause' : 'play';
@@ -137,6 +182,24 @@ function main() {
     plots.resize();
     draw();
   });
+
+  // Live: every frame moves the timeline's end; while playing the scene shows the newest.
+  let framesPerSecond = 0, windowStart = performance.now(), inWindow = 0;
+  function onFrame(frame) {
+    slider.min = frames.t0;
+    slider.max = frames.t1;
+    ++inWindow;
+    const now = performance.now();
+    if (now - windowStart >= 1000) {
+      framesPerSecond = inWindow * 1000 / (now - windowStart);
+      windowStart = now;
+      inWindow = 0;
+    }
+    if (playing) setTime(frames.t1);
+    status.textContent = `live: t = ${frame.t.toFixed(2)} s, ${framesPerSecond.toFixed(0)} ` +
+        `frames/s, mode ${frame.mode}, legs ${frame.phases.join(' ')}` +
+        (frame.fault ? `, FAULT: ${frame.fault}` : '');
+  }
 
   let last = null;
   function tick(now) {
@@ -152,8 +215,14 @@ function main() {
     last = now;
     requestAnimationFrame(tick);
   }
-  setTime(time);
-  if (!fixed) requestAnimationFrame(tick);
+  if (live) {
+    playing = params.get('play') !== '0';
+    playButton.textContent = playing ? 'pause' : 'play';
+    setTime(frames.t1);
+  } else {
+    setTime(time);
+    if (!fixed) requestAnimationFrame(tick);
+  }
 
   // What the tests (and a curious user's console) read back.
   window.skateView = {
@@ -166,6 +235,12 @@ function main() {
       return [(v.x + 1) / 2 * c.clientWidth, (1 - v.y) / 2 * c.clientHeight];
     },
     frameTime: () => frames.time(frames.index(time)),
+    // The torso's pose in the frame drawn: p (m, in I) and q = [w, x, y, z].
+    torsoPose: () => {
+      const p = new THREE.Vector3(), q = new THREE.Quaternion();
+      frames.bodyPose(frames.index(time), 0, p, q);
+      return {p: p.toArray(), q: [q.w, q.x, q.y, q.z]};
+    },
     // What the scene holds, for the tests: the skates' primitive kinds, the contact kinds of
     // every frame (frames.js), and each world box with the pixels it covers when drawn alone
     // in a key colour over the scene as it is (occlusion by the robot included).
@@ -199,8 +274,9 @@ function main() {
     plots: plots.summary,
     frameCount: frames.count,
   };
-  status.textContent = '';
+  if (!live) status.textContent = '';
   document.body.dataset.ready = '1';
+  return {onFrame};
 }
 
 window.addEventListener('DOMContentLoaded', () => {

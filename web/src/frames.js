@@ -75,3 +75,69 @@ export class Frames {
     return box;
   }
 }
+
+// The frames of a live view (skate view --live): one per Server-Sent Event of /events, each
+// {t, body_poses, foot_poses, contacts, velocities, phases, mode, fault} as plain arrays; the
+// newest `capacity` are kept. The lookups are Frames's, so the scene draws either.
+export class LiveFrames {
+  constructor(data, capacity = 3000) {
+    this.numBodies = data.bodies.length;
+    this.numLegs = data.legs.length;
+    this.capacity = capacity;
+    this.frames = [];
+    this.count = 0;
+    this.t0 = 0;
+    this.t1 = 0;
+  }
+  // Appends a frame; false (and nothing kept) when its arrays do not fit the scene.
+  push(frame) {
+    if (frame.body_poses.length !== 7 * this.numBodies ||
+        frame.foot_poses.length !== 7 * this.numLegs ||
+        frame.contacts.length !== 7 * this.numLegs || frame.velocities.length !== 6) {
+      return false;
+    }
+    this.frames.push(frame);
+    if (this.frames.length > this.capacity) this.frames.shift();
+    this.count = this.frames.length;
+    this.t0 = this.frames[0].t;
+    this.t1 = this.frames[this.count - 1].t;
+    return true;
+  }
+  latest() { return this.frames[this.count - 1]; }
+  // The newest frame at or before time t (frames arrive in time order).
+  index(t) {
+    let lo = 0, hi = this.count - 1;
+    while (lo < hi) {
+      const mid = (lo + hi + 1) >> 1;
+      if (this.frames[mid].t <= t) lo = mid; else hi = mid - 1;
+    }
+    return lo;
+  }
+  time(k) { return this.frames[k].t; }
+  bodyPose(k, b, position, quaternion) {
+    const a = this.frames[k].body_poses, o = b * 7;
+    position.set(a[o], a[o + 1], a[o + 2]);
+    quaternion.set(a[o + 3], a[o + 4], a[o + 5], a[o + 6]);
+  }
+  footPose(k, leg, position, quaternion) {
+    const a = this.frames[k].foot_poses, o = leg * 7;
+    position.set(a[o], a[o + 1], a[o + 2]);
+    quaternion.set(a[o + 3], a[o + 4], a[o + 5], a[o + 6]);
+  }
+  contact(k, leg) {
+    const a = this.frames[k].contacts, o = leg * 7;
+    return {
+      point: new THREE.Vector3(a[o], a[o + 1], a[o + 2]),
+      force: new THREE.Vector3(a[o + 3], a[o + 4], a[o + 5]),
+      kind: a[o + 6],
+    };
+  }
+  velocity(k, which, out) {
+    const a = this.frames[k].velocities, o = which === 'estimated' ? 3 : 0;
+    return out.set(a[o], a[o + 1], a[o + 2]);
+  }
+  torsoPosition(k) {
+    const a = this.frames[k].body_poses;
+    return new THREE.Vector3(a[0], a[1], a[2]);
+  }
+}

@@ -17,6 +17,7 @@
 const fs = require('fs');
 const path = require('path');
 const puppeteer = require('puppeteer-core');
+const {pointOnTorso, torsoPixelsAt, torsoShapesCentre} = require('./page_checks.js');
 
 const kTolerancePx = 5;
 const kTimeoutMs = 60000;
@@ -67,60 +68,6 @@ function groundTruthAt(file, times) {
   return best;
 }
 
-// p + R(q) c: a point c fixed in the torso (B) in I, for the pose (p, q = [w, x, y, z]).
-function pointOnTorso(pose, c) {
-  const [w, x, y, z] = pose.q;
-  const n = Math.hypot(w, x, y, z);
-  const [qw, qx, qy, qz] = [w / n, x / n, y / n, z / n];
-  // v' = v + 2 q_v x (q_v x v + w v)
-  const cross = (a, b) => [a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2],
-                           a[0] * b[1] - a[1] * b[0]];
-  const qv = [qx, qy, qz];
-  const t = cross(qv, c).map((v, i) => v + qw * c[i]);
-  const u = cross(qv, t);
-  return [0, 1, 2].map((i) => pose.p[i] + c[i] + 2 * u[i]);
-}
-
-// In the page: the pixels of the torso's key colour in the WebGL canvas after moving the
-// timeline slider to t (as a user drags it): their count, centroid and bounding box.
-async function torsoPixelsAt(page, t) {
-  return page.evaluate((time) => {
-    const slider = document.getElementById('time');
-    slider.value = String(time);
-    slider.dispatchEvent(new Event('input'));
-    const view = window.skateView;
-    const source = view.canvas;
-    const canvas = document.createElement('canvas');
-    canvas.width = source.width;
-    canvas.height = source.height;
-    const context = canvas.getContext('2d');
-    context.drawImage(source, 0, 0);
-    const pixels = context.getImageData(0, 0, canvas.width, canvas.height).data;
-    const key = [(view.torsoColour >> 16) & 255, (view.torsoColour >> 8) & 255,
-                 view.torsoColour & 255];
-    const background = [(view.background >> 16) & 255, (view.background >> 8) & 255,
-                        view.background & 255];
-    let n = 0, sx = 0, sy = 0, minX = Infinity, minY = Infinity, maxX = -1, maxY = -1;
-    let nonBackground = 0;
-    for (let y = 0; y < canvas.height; ++y) {
-      for (let x = 0; x < canvas.width; ++x) {
-        const o = (y * canvas.width + x) * 4;
-        const d = Math.abs(pixels[o] - key[0]) + Math.abs(pixels[o + 1] - key[1]) +
-                  Math.abs(pixels[o + 2] - key[2]);
-        const b = Math.abs(pixels[o] - background[0]) + Math.abs(pixels[o + 1] - background[1]) +
-                  Math.abs(pixels[o + 2] - background[2]);
-        if (b > 12) ++nonBackground;
-        if (d > 12) continue;
-        ++n; sx += x; sy += y;
-        minX = Math.min(minX, x); maxX = Math.max(maxX, x);
-        minY = Math.min(minY, y); maxY = Math.max(maxY, y);
-      }
-    }
-    return {count: n, centroid: [sx / n, sy / n], box: [minX, minY, maxX, maxY], nonBackground,
-            frameTime: view.frameTime(), width: canvas.width, height: canvas.height};
-  }, t);
-}
-
 async function main() {
   const args = parseArgs(process.argv.slice(2));
   const [replayDir, groundTruthFile] = args.positional;
@@ -162,11 +109,7 @@ async function main() {
     // The ground truth's torso pose moves the centre of the torso's drawn shapes (the URDF's
     // torso box sits above the base frame's origin); that point is projected.
     const [g2, g8] = groundTruthAt(groundTruthFile, [at2.frameTime, at8.frameTime]);
-    const centre = await page.evaluate(() => {
-      const shapes = window.SKATE_DATA.shapes.filter((s) => s.body === 0);
-      return [0, 1, 2].map((i) => shapes.reduce((sum, s) => sum + s.p[i], 0) /
-                                  Math.max(1, shapes.length));
-    });
+    const centre = await torsoShapesCentre(page);
     const [p2, p8] = [pointOnTorso(g2, centre), pointOnTorso(g8, centre)];
     const [q2, q8] = await page.evaluate((a, b) => [window.skateView.project(a),
                                                     window.skateView.project(b)], p2, p8);
