@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "float_encoding.h"
+#include "skate/math/plane_fit.h"
 
 namespace skate::view {
 namespace {
@@ -115,6 +116,15 @@ Json ExportFrames(const FrameSources& s) {
     c_phase.push_back(der.Column(logs::derived::kPhase, leg));
   }
   const int e_v = est.Column(logs::estimate::kV_IB_I);
+  const int e_p = est.Column(logs::estimate::kP_IB_I), e_q = est.Column(logs::estimate::kQ_IB),
+            e_n = est.Column(logs::estimate::kN_Terrain_I);
+  const int c_n = gt.Column(g::kN_Terrain_I);
+  const int p_p = plan.Column(logs::plan::kP_IB_C), p_q = plan.Column(logs::plan::kQ_CB);
+  std::vector<int> p_foot, p_phase;
+  for (const std::string& leg : info.legs) {
+    p_foot.push_back(plan.Column(logs::plan::kP_BWi_C, leg));
+    p_phase.push_back(plan.Column(logs::plan::kPhase, leg));
+  }
   const int p_vf = plan.Column(logs::plan::kVForward), p_vl = plan.Column(logs::plan::kVLateral);
   const int d_height = der.Column(logs::derived::kHeight),
             d_est_height = der.Column(logs::derived::kEstimatedHeight),
@@ -134,7 +144,7 @@ Json ExportFrames(const FrameSources& s) {
   const double t0 = gt.At(0, c_time);
   const double t_end = gt.At(gt.rows() - 1, c_time);
   const long frames = static_cast<long>(std::floor((t_end - t0) * s.rate_hz + 1e-9)) + 1;
-  std::vector<float> times, body_poses, foot_poses, contacts, velocities;
+  std::vector<float> times, body_poses, foot_poses, contacts, velocities, plan_poses, footholds;
   RobotData data = model.MakeData();
   Eigen::VectorXd q(model.num_joints());
   double path = 0.0;
@@ -164,8 +174,28 @@ Json ExportFrames(const FrameSources& s) {
       }
       contacts.push_back(kind);
     }
-    // Plots.
     const size_t re = est_rows.At(t), rp = plan_rows.At(t), rd = der_rows.At(t);
+    // The plan as ghosts about the true torso: the reference's offset from the estimate (both
+    // in C, where the planner works) applied to the truth, so that the ghost's distance from
+    // the robot is the tracking error, not the estimate's drift. The footholds (each leg's
+    // planned contact point from the torso, in C) hang off the ghost.
+    {
+      const Eigen::Matrix3d R_IB_est = est.Quaternion(re, e_q).toRotationMatrix();
+      const Eigen::Matrix3d R_EC = ControlFrameRotation(est.Vector3(re, e_n), R_IB_est);
+      const Eigen::Matrix3d R_IC = ControlFrameRotation(gt.Vector3(r, c_n), X_IB.linear());
+      const Eigen::Vector3d p_IB_C_est = R_EC.transpose() * est.Vector3(re, e_p);
+      Eigen::Isometry3d X_IP = Eigen::Isometry3d::Identity();  // P: the planned torso
+      X_IP.translation() = X_IB.translation() + R_IC * (plan.Vector3(rp, p_p) - p_IB_C_est);
+      X_IP.linear() = R_IC * plan.Quaternion(rp, p_q).normalized().toRotationMatrix();
+      Append(X_IP, &plan_poses);
+      for (int leg = 0; leg < num_legs; ++leg) {
+        const Eigen::Vector3d p = X_IP.translation() + R_IC * plan.Vector3(rp, p_foot[leg]);
+        for (double v : {p.x(), p.y(), p.z(), plan.At(rp, p_phase[leg])}) {
+          footholds.push_back(static_cast<float>(v));
+        }
+      }
+    }
+    // Plots.
     const Eigen::Vector3d v = gt.Vector3(r, c_v), v_est = est.Vector3(re, e_v);
     // The command is in the control frame C (x: the heading on the terrain): drawn in I about
     // the torso's true heading, level.
@@ -207,6 +237,8 @@ Json ExportFrames(const FrameSources& s) {
           {"foot_poses", Base64Float32(foot_poses)},
           {"contacts", Base64Float32(contacts)},
           {"velocities", Base64Float32(velocities)},
+          {"plan_poses", Base64Float32(plan_poses)},
+          {"footholds", Base64Float32(footholds)},
           {"plots", ToJson(plots)}};
 }
 

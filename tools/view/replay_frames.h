@@ -22,7 +22,9 @@ struct FrameSources {
 };
 
 // {rate_hz, time, body_poses, foot_poses, contacts, velocities (commanded and estimated, in
-// I), plots}. Throws std::runtime_error naming the
+// I), plan_poses (the planned torso, placed about the true one by the plan's offset from the
+// estimate), footholds (per leg: the planned contact point off the planned torso, and the
+// planned phase), plots}. Throws std::runtime_error naming the
 // log when it has no rows.
 evaluation::Json ExportFrames(const FrameSources& sources);
 

@@ -17,7 +17,7 @@ import uPlot from 'uplot';
 import 'uplot/dist/uPlot.min.css';
 import {Frames, LiveFrames} from './frames.js';
 import {buildWorld} from './world.js';
-import {buildRobot} from './robot.js';
+import {buildRobot, kGhostColour} from './robot.js';
 import {buildPlots} from './plots.js';
 
 THREE.Object3D.DEFAULT_UP.set(0, 0, 1);  // Skate's frames are z-up
@@ -133,6 +133,10 @@ function view(data, frames, live) {
   const followBox = document.getElementById('follow');
   const forcesBox = document.getElementById('forces');
   const velocitiesBox = document.getElementById('velocities');
+  const planBox = document.getElementById('plan');
+  // The fixed camera measures the torso's pixels: no ghost over it unless asked for.
+  planBox.checked = frames.hasPlan() && !fixed;
+  document.getElementById('plan_label').hidden = !frames.hasPlan();
   let time = Number(params.get('t') || frames.t0);
   let playing = !fixed && params.get('play') !== '0';
   if (params.get('speed')) speedSelect.value = params.get('speed');
@@ -145,7 +149,7 @@ function view(data, frames, live) {
 
   function draw() {
     const k = frames.index(time);
-    robot.pose(frames, k, forcesBox.checked, velocitiesBox.checked);
+    robot.pose(frames, k, forcesBox.checked, velocitiesBox.checked, planBox.checked);
     const torso = frames.torsoPosition(k);
     if (followBox.checked && lastTorso) {
       // The camera keeps its offset from the torso; orbiting still works around it.
@@ -174,6 +178,7 @@ function view(data, frames, live) {
   playButton.textContent = playing ? 'pause' : 'play';
   forcesBox.addEventListener('change', draw);
   velocitiesBox.addEventListener('change', draw);
+  planBox.addEventListener('change', draw);
   controls.addEventListener('change', () => renderer.render(scene, camera));
   window.addEventListener('resize', () => {
     renderer.setSize(viewport.clientWidth, viewport.clientHeight);
@@ -266,9 +271,27 @@ function view(data, frames, live) {
         renderer.render(scene, camera);
         return {centre: box.position.toArray(), visiblePixels};
       });
-      return {skateKinds, contactKinds: [...contactKinds].sort(), boxes};
+      // The plan at the frame drawn: the ghost torso's distance from the torso, and each leg's
+      // planned contact point's from its drawn contact point where both are on the ground
+      // (planned stance, touching).
+      let plan = null;
+      if (frames.hasPlan()) {
+        const k = frames.index(time);
+        const pp = new THREE.Vector3(), pq = new THREE.Quaternion();
+        frames.planPose(k, pp, pq);
+        const stance = [];
+        for (let leg = 0; leg < frames.numLegs; ++leg) {
+          const f = frames.foothold(k, leg), c = frames.contact(k, leg);
+          if (f.phase === 0 && c.kind > 0) stance.push(f.point.distanceTo(c.point));
+        }
+        plan = {torsoOffset: pp.distanceTo(frames.torsoPosition(k)), stanceFootholdErrors: stance,
+                ghostVisible: robot.ghost.visible};
+      }
+      return {skateKinds, contactKinds: [...contactKinds].sort(), boxes, plan};
     },
     torsoColour: kTorsoColour,
+    ghostColour: kGhostColour,
+    showPlan: (on) => { planBox.checked = on; draw(); },
     background: kBackground,
     canvas: renderer.domElement,
     plots: plots.summary,

@@ -21,6 +21,9 @@ export class Frames {
     this.footPoses = decodeFloat32(data.foot_poses);
     this.contacts = decodeFloat32(data.contacts);
     this.velocities = decodeFloat32(data.velocities);
+    // The plan (absent from a live view and from replays older than it).
+    this.planPoses = data.plan_poses ? decodeFloat32(data.plan_poses) : null;
+    this.footholds = data.footholds ? decodeFloat32(data.footholds) : null;
     const expect = (array, per, what) => {
       if (array.length !== this.count * per) {
         throw new Error(`data.js: ${what} has ${array.length} values, expected ${this.count * per}`);
@@ -30,6 +33,22 @@ export class Frames {
     expect(this.footPoses, 7 * this.numLegs, 'foot_poses');
     expect(this.contacts, 7 * this.numLegs, 'contacts');
     expect(this.velocities, 6, 'velocities');
+    if (this.planPoses) expect(this.planPoses, 7, 'plan_poses');
+    if (this.footholds) expect(this.footholds, 4 * this.numLegs, 'footholds');
+  }
+  hasPlan() { return this.planPoses !== null && this.footholds !== null; }
+  // The planned torso P in frame k (placed about the true torso by the plan's offset from the
+  // estimate: its distance from the robot is the tracking error).
+  planPose(k, position, quaternion) {
+    const o = k * 7, a = this.planPoses;
+    position.set(a[o], a[o + 1], a[o + 2]);
+    quaternion.set(a[o + 3], a[o + 4], a[o + 5], a[o + 6]);
+  }
+  // {point, phase}: leg's planned contact point (in I) and planned phase (skate::LegPhase:
+  // 0 stance, 1 push, 2 swing).
+  foothold(k, leg) {
+    const o = (k * this.numLegs + leg) * 4, a = this.footholds;
+    return {point: new THREE.Vector3(a[o], a[o + 1], a[o + 2]), phase: a[o + 3]};
   }
   // The frame nearest to time t (frames are evenly spaced from t0).
   index(t) {
@@ -104,6 +123,7 @@ export class LiveFrames {
     return true;
   }
   latest() { return this.frames[this.count - 1]; }
+  hasPlan() { return false; }  // the host does not publish its plan
   // The newest frame at or before time t (frames arrive in time order).
   index(t) {
     let lo = 0, hi = this.count - 1;

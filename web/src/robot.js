@@ -9,6 +9,10 @@ const kSkateColours = {wheel: 0x1f4e8c, blade: 0x6fa8dc, claw: 0xc0392b, sphere:
 // Arrow colours by contact kind (frames.js): wheel or blade, claw, point foot.
 const kForceColours = {1: 0x1565c0, 2: 0xd32f2f, 3: 0x2e7d32};
 const kNewtonsPerMetre = 400;  // arrow length scale
+// The plan's ghosts: the planned torso's edges (and, lit, a translucent fill), and each leg's
+// planned contact point coloured by its planned phase: stance, push, swing.
+export const kGhostColour = 0x2962ff;
+const kFootholdColours = {0: 0x00c853, 1: 0xd50000, 2: 0xff6d00};
 
 function placed(mesh, p, q) {
   mesh.position.set(p[0], p[1], p[2]);
@@ -83,9 +87,40 @@ export function buildRobot(data, options) {
     group.add(a);
     velocityArrows[which] = a;
   }
+  // The plan's ghosts (drawn when the frames have a plan).
+  const ghost = new THREE.Group();
+  const edgeMaterial = new THREE.LineBasicMaterial({color: kGhostColour});
+  const fillMaterial = new THREE.MeshBasicMaterial({color: kGhostColour, transparent: true,
+                                                    opacity: 0.25, depthWrite: false});
+  for (const shape of data.shapes.filter((sh) => sh.body === 0)) {
+    const solid = linkMesh(shape, fillMaterial);
+    const edges = new THREE.LineSegments(new THREE.EdgesGeometry(solid.geometry), edgeMaterial);
+    placed(edges, shape.p, shape.q);
+    if (!options.unlitTorso) ghost.add(solid);  // the fixed camera's pixels stay unblended
+    ghost.add(edges);
+  }
+  ghost.visible = false;
+  group.add(ghost);
+  const footholds = data.legs.map(() => {
+    const m = new THREE.Mesh(new THREE.SphereGeometry(0.02, 12, 8),
+                             new THREE.MeshBasicMaterial({color: kFootholdColours[0]}));
+    m.visible = false;
+    group.add(m);
+    return m;
+  });
   const direction = new THREE.Vector3();
   const velocity = new THREE.Vector3();
-  function pose(frames, k, showForces, showVelocities) {
+  function pose(frames, k, showForces, showVelocities, showPlan) {
+    const plan = showPlan && frames.hasPlan();
+    ghost.visible = plan;
+    if (plan) frames.planPose(k, ghost.position, ghost.quaternion);
+    footholds.forEach((m, leg) => {
+      m.visible = plan;
+      if (!plan) return;
+      const f = frames.foothold(k, leg);
+      m.position.copy(f.point);
+      m.material.color.setHex(kFootholdColours[f.phase] ?? 0x000000);
+    });
     bodies.forEach((g, b) => frames.bodyPose(k, b, g.position, g.quaternion));
     feet.forEach((g, leg) => frames.footPose(k, leg, g.position, g.quaternion));
     arrows.forEach((arrow, leg) => {
@@ -110,5 +145,5 @@ export function buildRobot(data, options) {
       arrow.setLength(Math.max(0.1, speed), 0.06, 0.04);  // 1 m per m/s
     }
   }
-  return {group, pose};
+  return {group, pose, ghost, footholds};
 }

@@ -71,4 +71,25 @@ async function torsoShapesCentre(page) {
   });
 }
 
-module.exports = {pointOnTorso, torsoPixelsAt, torsoShapesCentre};
+// In the page: how many canvas pixels are within 12 (summed over RGB) of `colour` (0xRRGGBB).
+async function colourPixels(page, colour) {
+  return page.evaluate((c) => {
+    const source = window.skateView.canvas;
+    const canvas = document.createElement('canvas');
+    canvas.width = source.width;
+    canvas.height = source.height;
+    const context = canvas.getContext('2d');
+    context.drawImage(source, 0, 0);
+    const pixels = context.getImageData(0, 0, canvas.width, canvas.height).data;
+    const key = [(c >> 16) & 255, (c >> 8) & 255, c & 255];
+    let n = 0;
+    for (let o = 0; o < pixels.length; o += 4) {
+      const d = Math.abs(pixels[o] - key[0]) + Math.abs(pixels[o + 1] - key[1]) +
+                Math.abs(pixels[o + 2] - key[2]);
+      if (d <= 12) ++n;
+    }
+    return n;
+  }, colour);
+}
+
+module.exports = {colourPixels, pointOnTorso, torsoPixelsAt, torsoShapesCentre};

@@ -17,7 +17,7 @@
 const fs = require('fs');
 const path = require('path');
 const puppeteer = require('puppeteer-core');
-const {pointOnTorso, torsoPixelsAt, torsoShapesCentre} = require('./page_checks.js');
+const {colourPixels, pointOnTorso, torsoPixelsAt, torsoShapesCentre} = require('./page_checks.js');
 
 const kTolerancePx = 5;
 const kTimeoutMs = 60000;
@@ -148,6 +148,33 @@ async function main() {
       check(empty.length === 0, `plot "${p.title}": every series has data` +
                                 (empty.length ? ` (empty: ${empty.join(', ')})` : ''));
     }
+
+    // The plan's ghosts, switched on at t = 8 s: the planned torso's edges drawn, the ghost
+    // within 5 cm of the torso (the plan's offset from the estimate: the tracking error) and,
+    // walking, every planned stance contact within 5 cm of the drawn contact point.
+    const ghostBefore = await colourPixels(page, await page.evaluate(() => window.skateView.ghostColour));
+    await page.evaluate(() => window.skateView.showPlan(true));
+    const ghostPixels = await colourPixels(page, await page.evaluate(() => window.skateView.ghostColour));
+    check(ghostBefore === 0 && ghostPixels >= 50,
+          `the plan's ghost: ${ghostPixels} ghost-coloured pixels when shown (${ghostBefore} hidden)`);
+    const plan = (await page.evaluate(() => window.skateView.facts())).plan;
+    check(plan !== null && plan.ghostVisible, 'the replay has the plan and draws it');
+    if (plan) {
+      check(plan.torsoOffset < 0.05,
+            `the ghost torso is ${(100 * plan.torsoOffset).toFixed(1)} cm from the torso (at most 5)`);
+      // A walking robot's planned footholds are where its feet are put down; a skate's stance
+      // reference is the planner's nominal contact, which the rolling wheel leaves (11 cm on
+      // the 10 deg ramp): checked for point feet, shown for the others.
+      const worst = Math.max(0, ...plan.stanceFootholdErrors);
+      const what = `${plan.stanceFootholdErrors.length} planned stance contacts within ` +
+                   `${(100 * worst).toFixed(1)} cm of the drawn ones`;
+      if (args.expect === 'point-feet') {
+        check(plan.stanceFootholdErrors.length > 0 && worst < 0.05, `${what} (at most 5)`);
+      } else {
+        console.log(`     ${what} (skates: not a bound)`);
+      }
+    }
+    await page.evaluate(() => window.skateView.showPlan(false));
 
     // What this kind of run must show.
     const facts = await page.evaluate(() => window.skateView.facts());
