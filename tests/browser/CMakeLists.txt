@@ -14,6 +14,12 @@ foreach(case "wheels_straight_short;wheels" "wheels_incline_10deg_short;ramp"
   set_tests_properties(browser.replay.${scenario} PROPERTIES LABELS browser TIMEOUT 180)
 endforeach()
 
+# A robot drawn from meshes: its torso a COLLADA file, its shanks a binary STL.
+add_test(NAME browser.replay.meshes
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/mesh_test.sh ${PROJECT_BINARY_DIR}/bin
+                 ${PROJECT_SOURCE_DIR} ${browser_reports}/meshes)
+set_tests_properties(browser.replay.meshes PROPERTIES LABELS browser TIMEOUT 180)
+
 add_test(NAME cli.view_bad_report
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/bad_report.sh ${PROJECT_BINARY_DIR}/bin
                  ${PROJECT_BINARY_DIR}/report/view_bad_report)

@@ -29,3 +29,7 @@ find_package(Threads REQUIRED)
 # left to the gcc tree like the other real-time tests.
 skate_add_test(loop_pacing_test LABEL integration SERIAL SOURCES loop_pacing_test.cc
                LIBS skate::runtime Threads::Threads)
+
+# The replay page's mesh reader (tools/view).
+skate_add_test(mesh_file_test LABEL unit SOURCES mesh_file_test.cc LIBS skate_view)
+target_include_directories(mesh_file_test PRIVATE ${PROJECT_SOURCE_DIR}/tools/view)

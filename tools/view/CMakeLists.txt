@@ -28,9 +28,9 @@ endif()
 # skate view --serve and --live (Server-Sent Events).
 pkg_check_modules(HTTPLIB REQUIRED IMPORTED_TARGET cpp-httplib)
 add_library(skate_view STATIC float_encoding.cc replay_scene.cc replay_frames.cc
-            replay_writer.cc replay_server.cc run_index.cc live_view.cc)
+            replay_writer.cc replay_server.cc run_index.cc live_view.cc mesh_file.cc)
 target_link_libraries(skate_view PUBLIC skate::evaluation skate::sim_physics
-                      PRIVATE skate::transport skate::runtime urdfdom::urdfdom_model
+                      PRIVATE skate::transport skate::runtime urdfdom::urdfdom_model tinyxml2::tinyxml2
                               PkgConfig::HTTPLIB)
 skate_set_warnings(skate_view)
 if(TARGET skate_web_bundle)

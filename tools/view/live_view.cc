@@ -191,6 +191,9 @@ void WritePage(const LiveOptions& o, const RobotConfig& config, const Configured
   const sim::WorldDescription world =
       o.world_file.empty() ? sim::WorldDescription::Flat() : sim::LoadWorld(o.world_file);
   SceneExport scene = ExportRobot(robot);
+  for (const std::string& what : scene.skipped) {
+    std::fprintf(stderr, "skate view --live: not drawn: %s\n", what.c_str());
+  }
   const Json data = {{"format", 1},
                      {"live", true},
                      {"scenario", "live"},
@@ -201,6 +204,7 @@ void WritePage(const LiveOptions& o, const RobotConfig& config, const Configured
                      {"bodies", std::move(scene.bodies)},
                      {"shapes", std::move(scene.shapes)},
                      {"legs", std::move(scene.legs)},
+                     {"skipped", scene.skipped},
                      {"world", ExportWorld(world)}};
   fs::create_directories(out);
   for (const char* asset : kAssets) {
@@ -249,9 +253,8 @@ int RunLiveView(const LiveOptions& o) {
   httplib::Server server;
   server.set_mount_point("/", out.string());
   // Browsers ask for one; a 404 would be a console error on the page.
-  server.Get("/favicon.ico", [](const httplib::Request&, httplib::Response& res) {
-    res.status = 204;
-  });
+  server.Get("/favicon.ico",
+             [](const httplib::Request&, httplib::Response& res) { res.status = 204; });
   server.Get("/events", [&stream](const httplib::Request&, httplib::Response& res) {
     res.set_header("Cache-Control", "no-cache");
     auto seq = std::make_shared<std::uint64_t>(stream.Start());

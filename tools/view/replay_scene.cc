@@ -6,6 +6,7 @@
 #include <set>
 
 #include "float_encoding.h"
+#include "mesh_file.h"
 #include "skate/config/config_error.h"
 
 namespace skate::view {
@@ -27,8 +28,10 @@ Eigen::Isometry3d ToIsometry(const urdf::Pose& pose) {
   return X;
 }
 
-// One URDF geometry as {kind, size}; false for what the page does not draw (meshes).
-bool ShapeOf(const urdf::Geometry& g, Json* shape) {
+// One URDF geometry as {kind, size} (a mesh: {kind, triangles (base64 float32, 9 per
+// triangle, scaled, in the visual's frame)}); false, with the reason in `*why`, for what the
+// page cannot draw.
+bool ShapeOf(const urdf::Geometry& g, const std::string& urdf_file, Json* shape, std::string* why) {
   switch (g.type) {
     case urdf::Geometry::BOX: {
       const auto& b = static_cast<const urdf::Box&>(g);
@@ -47,7 +50,26 @@ bool ShapeOf(const urdf::Geometry& g, Json* shape) {
       (*shape)["size"] = Json::array({static_cast<const urdf::Sphere&>(g).radius});
       return true;
     }
+    case urdf::Geometry::MESH: {
+      const auto& m = static_cast<const urdf::Mesh&>(g);
+      const std::string path = ResolveMeshPath(m.filename, urdf_file);
+      if (path.empty()) {
+        *why = m.filename + ": not found";
+        return false;
+      }
+      try {
+        const TriangleMesh mesh = LoadMesh(path, Eigen::Vector3d(m.scale.x, m.scale.y, m.scale.z));
+        (*shape)["kind"] = "mesh";
+        (*shape)["file"] = path;
+        (*shape)["triangles"] = Base64Float32(mesh.positions);
+      } catch (const std::exception& e) {
+        *why = e.what();
+        return false;
+      }
+      return true;
+    }
     default:
+      *why = "an unknown URDF geometry";
       return false;
   }
 }
@@ -105,8 +127,9 @@ SceneExport ExportRobot(const ConfiguredRobot& robot) {
     }
     for (const auto& [origin, g] : geometry) {
       Json shape = {{"body", frame.body}, {"link", link->name}};
-      if (!ShapeOf(*g, &shape)) {
-        ++out.skipped_meshes;
+      std::string why;
+      if (!ShapeOf(*g, file, &shape, &why)) {
+        out.skipped.push_back(link->name + ": " + why);
         continue;
       }
       const Eigen::Isometry3d X_BkC = frame.X_BkF * ToIsometry(origin);

@@ -1,10 +1,12 @@
 #pragma once
 // The static part of a replay: the robot's link shapes on its bodies (the URDF's visual
-// geometry, its collision geometry for a link without), each leg's skate primitives on its
+// geometry, its collision geometry for a link without; boxes, cylinders, spheres and STL or
+// COLLADA meshes, mesh_file.h), each leg's skate primitives on its
 // foot (mount) frame, and the world's terrain, as the JSON data.js carries (web/src/robot.js and
 // world.js draw them).
 
 #include <string>
+#include <vector>
 
 #include "skate/evaluation/json_file.h"
 #include "skate/robot_setup.h"
@@ -13,10 +15,11 @@
 namespace skate::view {
 
 struct SceneExport {
-  evaluation::Json bodies;  // [{link}] in model body order (0: the torso)
-  evaluation::Json shapes;  // [{body, kind, size, p, q}]
-  evaluation::Json legs;    // [{name, shapes: [{kind, radius, width, length, p, q}]}]
-  int skipped_meshes{0};    // URDF mesh geometry not drawn
+  evaluation::Json bodies;           // [{link}] in model body order (0: the torso)
+  evaluation::Json shapes;           // [{body, kind, size, p, q}]
+  evaluation::Json legs;             // [{name, shapes: [{kind, radius, width, length, p, q}]}]
+  std::vector<std::string> skipped;  // "LINK: why" for each geometry not drawn (a mesh not
+                                     // found or not readable)
 };
 
 // Throws ConfigError naming the URDF and link when the URDF cannot be read.

@@ -1,5 +1,6 @@
 #include "replay_writer.h"
 
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <stdexcept>
@@ -62,6 +63,9 @@ std::string WriteReplay(const ReplayOptions& o) {
                          ev::logs::derived::kLog, info.joints, info.legs);
 
   SceneExport scene = ExportRobot(robot);
+  for (const std::string& what : scene.skipped) {
+    std::fprintf(stderr, "skate view: not drawn: %s\n", what.c_str());
+  }
   FrameSources sources;
   sources.robot = &robot;
   sources.info = &info;
@@ -77,6 +81,7 @@ std::string WriteReplay(const ReplayOptions& o) {
                    {"bodies", std::move(scene.bodies)},
                    {"shapes", std::move(scene.shapes)},
                    {"legs", std::move(scene.legs)},
+                   {"skipped", scene.skipped},
                    {"world", ExportWorld(world)}};
   const ev::Json frames = ExportFrames(sources);
   for (auto it = frames.begin(); it != frames.end(); ++it) data[it.key()] = it.value();

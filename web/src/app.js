@@ -287,7 +287,9 @@ function view(data, frames, live) {
         plan = {torsoOffset: pp.distanceTo(frames.torsoPosition(k)), stanceFootholdErrors: stance,
                 ghostVisible: robot.ghost.visible};
       }
-      return {skateKinds, contactKinds: [...contactKinds].sort(), boxes, plan};
+      const meshes = data.shapes.filter((sh) => sh.kind === 'mesh').map((sh) => sh.link);
+      return {skateKinds, contactKinds: [...contactKinds].sort(), boxes, plan, meshes,
+              skipped: data.skipped || []};
     },
     torsoColour: kTorsoColour,
     ghostColour: kGhostColour,
@@ -297,7 +299,9 @@ function view(data, frames, live) {
     plots: plots.summary,
     frameCount: frames.count,
   };
-  if (!live) status.textContent = '';
+  // No silent omission: what of the URDF's geometry is not drawn, and why.
+  const skipped = data.skipped || [];
+  if (!live) status.textContent = skipped.length ? `not drawn: ${skipped.join('; ')}` : '';
   document.body.dataset.ready = '1';
   return {onFrame};
 }

@@ -1,7 +1,8 @@
-// The robot: every URDF link's shapes (boxes, cylinders, spheres) on its body, every leg's skate
+// The robot: every URDF link's shapes (boxes, cylinders, spheres, meshes) on its body, every leg's skate
 // primitives on its foot (mount) frame, and the contact forces as arrows.
 
 import * as THREE from 'three';
+import {decodeFloat32} from './frames.js';
 
 const kLinkColour = 0x8a939c;
 const kSkateColours = {wheel: 0x1f4e8c, blade: 0x6fa8dc, claw: 0xc0392b, sphere: 0x2e7d32,
@@ -25,6 +26,11 @@ function linkMesh(shape, material) {
   const s = shape.size;
   if (shape.kind === 'box') {
     geometry = new THREE.BoxGeometry(s[0], s[1], s[2]);
+  } else if (shape.kind === 'mesh') {
+    // Triangles as the C++ side read them (STL or COLLADA, scaled, in the visual's frame).
+    geometry = new THREE.BufferGeometry();
+    geometry.setAttribute('position', new THREE.BufferAttribute(decodeFloat32(shape.triangles), 3));
+    geometry.computeVertexNormals();
   } else if (shape.kind === 'cylinder') {
     geometry = new THREE.CylinderGeometry(s[0], s[0], s[1], 24);
     geometry.rotateX(Math.PI / 2);  // URDF cylinders lie along z, three.js's along y

@@ -10,8 +10,10 @@
 //     point-feet (the skates are spheres, foot contacts);
 // and keeps a screenshot. Exit 0 pass, 1 a check failed (each failure printed), 2 bad use.
 //
+//   - with --meshes N: N of the URDF's shapes are meshes (STL, COLLADA) and none was skipped;
+//
 // node replay_test.js REPLAY_DIR GROUND_TRUTH_CSV --expect wheels|ramp|point-feet
-//      [--screenshot OUT.png] [--chromium /usr/bin/chromium]
+//      [--meshes N] [--screenshot OUT.png] [--chromium /usr/bin/chromium]
 
 'use strict';
 const fs = require('fs');
@@ -23,9 +25,11 @@ const kTolerancePx = 5;
 const kTimeoutMs = 60000;
 
 function parseArgs(argv) {
-  const args = {expect: null, screenshot: null, chromium: '/usr/bin/chromium', positional: []};
+  const args = {expect: null, screenshot: null, chromium: '/usr/bin/chromium', meshes: 0,
+                positional: []};
   for (let i = 0; i < argv.length; ++i) {
     if (argv[i] === '--expect') args.expect = argv[++i];
+    else if (argv[i] === '--meshes') args.meshes = Number(argv[++i]);
     else if (argv[i] === '--screenshot') args.screenshot = argv[++i];
     else if (argv[i] === '--chromium') args.chromium = argv[++i];
     else args.positional.push(argv[i]);
@@ -192,6 +196,11 @@ async function main() {
             `point feet: the skates are spheres (${facts.skateKinds})`);
       check(facts.contactKinds.includes(3), `foot contact forces drawn (${facts.contactKinds})`);
     }
+    check(facts.meshes.length === args.meshes,
+          `${facts.meshes.length} mesh shapes drawn (${facts.meshes.join(', ')}), expected ` +
+          `${args.meshes}`);
+    check(facts.skipped.length === 0,
+          `no URDF geometry skipped${facts.skipped.length ? ': ' + facts.skipped.join('; ') : ''}`);
     check(errors.length === 0, `no console error${errors.length ? ': ' + errors.join(' | ') : ''}`);
     if (args.screenshot) {
       await page.screenshot({path: args.screenshot, fullPage: true});
