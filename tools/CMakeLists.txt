@@ -9,7 +9,7 @@ skate_set_warnings(skate_robot_init)
 add_executable(skate skate/main.cc skate/check_command.cc skate/child_process.cc skate/robot_command.cc
   skate/plugins_command.cc skate/run_command.cc skate/regress_command.cc
   skate/regress_report.cc skate/regress_index.cc skate/security_command.cc skate/job_pool.cc
-  skate/sweep_spec.cc skate/sweep_variant.cc skate/sweep_command.cc skate/sweep_report.cc skate/sweep_cluster.cc
+  skate/sweep_spec.cc skate/sweep_variant.cc skate/sweep_command.cc skate/sweep_report.cc skate/sweep_index.cc skate/sweep_cluster.cc
   teleop/teleop_command.cc teleop/teleop_link.cc teleop/script_source.cc
   teleop/keyboard_source.cc teleop/terminal_raw_mode.cc teleop/joystick_mapping.cc
   teleop/joystick_source.cc teleop/status_line.cc skate/view_command.cc)

@@ -100,3 +100,9 @@ add_test(NAME regression.stand_on_slope
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/stand_on_slope.sh $<TARGET_FILE:skate>
                  ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR}/report/stand_on_slope)
 set_tests_properties(regression.stand_on_slope PROPERTIES LABELS regression TIMEOUT 300)
+
+# skate regress's index.html with a failed run (a copy of wheels_straight asked for 5 m/s).
+add_test(NAME regression.regress_index
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/regress_index.sh $<TARGET_FILE:skate>
+                 ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR}/report/regress_index)
+set_tests_properties(regression.regress_index PROPERTIES LABELS regression TIMEOUT 300)

@@ -187,6 +187,45 @@ def check_k8s(path, shards):
     print("k8s: Indexed Job of %d completions reading JOB_COMPLETION_INDEX, and a merge Job" % shards)
 
 
+def check_index(out, replays):
+    """index.html lists every CSV row with its result, failing criteria and replay (when the
+    sweep kept full logs: the link's page exists and carries that job's run), else says why."""
+    import html
+    import re
+    rows = {int(r["job"]): r for r in csv.DictReader(open(out + "/sweep.csv"))}
+    page = open(out + "/index.html").read()
+    entries = re.findall(r'<tr class="(pass|fail)"><td>job (\d+) \(seed (\d+)\)</td><td>(.*?)</td>'
+                         r'<td>(.*?)</td><td>(.*?)</td><td>(.*?)</td></tr>', page)
+    if len(entries) != len(rows):
+        fail("index.html lists %d jobs, sweep.csv %d" % (len(entries), len(rows)))
+    failed = 0
+    for cls, job, seed, _, result, replay, criteria in entries:
+        row = rows[int(job)]
+        passed = row["pass"] == "1"
+        if (cls == "pass") != passed or ("FAIL" in result) == passed or seed != row["seed"]:
+            fail("index.html: job %s shown %s (seed %s), the CSV says pass=%s seed %s"
+                 % (job, cls, seed, row["pass"], row["seed"]))
+        if html.unescape(criteria) != row["failed"]:
+            fail("index.html: job %s's failing criteria %r, the CSV's %r"
+                 % (job, html.unescape(criteria), row["failed"]))
+        failed += 0 if passed else 1
+        link = re.match(r'<a href="([^"]+)">replay</a>', replay)
+        if replays:
+            if not link:
+                fail("index.html: job %s has no replay (%s)" % (job, html.unescape(replay)))
+            target = out + "/" + html.unescape(link.group(1))
+            data = open(target.replace("index.html", "data.js")).read()
+            if '"scenario"' not in data or not target.endswith("job_%06d/view/index.html" % int(job)):
+                fail("index.html: job %s's replay %s is not that job's" % (job, target))
+        elif link or "no logs kept" not in replay:
+            fail("index.html: job %s: expected no replay at log level summary, got %s"
+                 % (job, replay))
+    if failed == 0:
+        fail("the sweep has no failed job: the index's failure marking is untested")
+    print("index.html: %d jobs, %d failed with their criteria, replays %s"
+          % (len(entries), failed, "linked" if replays else "absent, said why"))
+
+
 def check_dims(out):
     rows = list(csv.DictReader(open(out + "/sweep.csv")))
     if len(rows) != 16:
@@ -225,6 +264,7 @@ def check_dims(out):
     if len(seen) != 16:
         fail("%d distinct combinations, expected 16" % len(seen))
     print("dims: every job ran what its row says")
+    check_index(out, replays=True)
 
 
 def check_payload(out):

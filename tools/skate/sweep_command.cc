@@ -18,6 +18,7 @@
 #include "job_pool.h"
 #include "skate/evaluation/summaries.h"
 #include "sweep_cluster.h"
+#include "sweep_index.h"
 #include "sweep_report.h"
 #include "sweep_spec.h"
 #include "sweep_variant.h"
@@ -186,7 +187,10 @@ int RunSweep(const SweepOptions& o) {
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   try {
     WriteSweepCsv(out + "/sweep.csv", info, rows);
-    if (shards == 1) WriteSweepSummary(out, info);
+    if (shards == 1) {
+      WriteSweepSummary(out, info);
+      WriteSweepIndex(out, info);
+    }
     WriteDone(out, info, rows.size(), wall);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "skate sweep: %s\n", e.what());
@@ -246,6 +250,7 @@ int RunMerge(const std::vector<std::string>& dirs, const std::string& out_dir) {
     WriteSweepInfo(out_dir + "/sweep.json", merged);
     WriteSweepCsv(out_dir + "/sweep.csv", merged, rows);
     WriteSweepSummary(out_dir, merged);
+    WriteSweepIndex(out_dir, merged, dirs);
     double wall = 0.0;
     for (const SweepRow& r : rows) wall += r.wall;
     WriteDone(out_dir, merged, rows.size(), wall);
