@@ -109,6 +109,7 @@ const std::vector<std::string>& MetricNames() {
       "stop_time",
       "straight_distance",
       "three_foot_support_rows",
+      "turn_radius",
       "velocity_clamp_bound",
       "wheel_encoders",
       "wheel_speed_error",

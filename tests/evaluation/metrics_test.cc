@@ -174,6 +174,32 @@ TEST(HeadingMetrics, UnwrapsPastAFullTurn) {
   EXPECT_EQ(m.values.at("step_turn_heading_change"), 0.0);
 }
 
+// The gliding turn's radius: the circle through the torso's path while skating with a yaw rate
+// (3 m, the paper's small-curvature turn); a straight run has none (not evaluable).
+TEST(HeadingMetrics, TurnRadiusOfAGlidingTurn) {
+  SyntheticRun run;
+  const double radius = 3.0, speed = 0.3;  // 0.1 rad/s
+  run.truth = [&](double t, Row* r) {
+    const double a = speed / radius * t;
+    (*r)[Col(g::kP_IB_I, "", 0)] = radius * std::sin(a) + 0.001 * std::sin(40.0 * t);  // sway
+    (*r)[Col(g::kP_IB_I, "", 1)] = radius * (1.0 - std::cos(a));
+    test::SetYaw(r, g::kQ_IB, a);
+  };
+  run.duration = 12.0;
+  run.plan = [](double, Row* r) {
+    (*r)[Col(logs::plan::kMode)] = static_cast<double>(SkateMode::kSkateForward);
+    (*r)[Col(logs::plan::kYawRate)] = 0.1;
+  };
+  Metrics m;
+  HeadingMetrics(run.Build(), run.info, &m);
+  EXPECT_NEAR(m.values.at("turn_radius"), radius, 0.01);
+  // Straight: no turn radius.
+  run.truth = [](double t, Row* r) { (*r)[Col(g::kP_IB_I, "", 0)] = 0.3 * t; };
+  Metrics straight;
+  HeadingMetrics(run.Build(), run.info, &straight);
+  EXPECT_EQ(straight.values.count("turn_radius"), 0u);
+}
+
 TEST(SkateContactMetrics, RollingWithoutSlipAndClawsOnlyInPushes) {
   SyntheticRun run = Straight(0.5);
   run.info.wheel_radius = 0.04;
