@@ -19,16 +19,7 @@ robot=$src/configs/robots/anymal_b_wheels.xml
   -o "$work/page" >"$work/view.out" 2>"$work/view.err" &
 view=$!
 pids+=("$view")
-"${rt_robot[@]}" "$bin/skate-host" "$robot" --realtime --sensor-timeout 0.5 --duration 30 \
-  --domain "$domain" --report "$work/host" 2>"$work/host.err" &
-host=$!
-pids+=("$host")
-sleep 1
-"${rt_robot[@]}" "$bin/skate-sim" "$robot" --realtime --duration 30 --domain "$domain" \
-  --report "$work/sim" --quiet 2>"$work/sim.err" &
-sim=$!
-pids+=("$sim")
-wait_robot_time "$work/host.err" 1.00 30
+start_rt_robot "$bin" "$robot" "$domain" 30 "$work"
 grep -q "http://127.0.0.1:$port/index.html" "$work/view.out" || { cat "$work/view.out" "$work/view.err"; exit 1; }
 # Stand 1 s, skate forward at 0.35 m/s for 14 s, stand (the script's own clock).
 timeout 40 "${rt_teleop[@]}" "$bin/skate" teleop --script "$src/tests/browser/live_forward.xml" \

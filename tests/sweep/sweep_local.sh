@@ -16,6 +16,20 @@ skate=$1 src=$2 out=$3 mode=$4
 here=$(cd "$src/tests/sweep" && pwd)
 rm -rf "$out"
 mkdir -p "$out"
+
+# refused NAME PARAMETER_ELEMENT PATTERN: a one-parameter spec of the short scenario, OUT/NAME.xml,
+# must be refused before any job runs, its stderr matching PATTERN (file:line and what).
+refused() {
+  local name=$1 element=$2 pattern=$3 bad=$out/$1.xml
+  printf '<skate_sweep name="x" format="1">\n  <scenario file="%s"/>\n  %s\n</skate_sweep>\n' \
+    "$here/short_skate.xml" "$element" >"$bad"
+  if "$skate" sweep "$bad" -o "$out/$name" 2>"$out/$name.err"; then
+    echo "FAIL: $bad ran"; exit 1
+  fi
+  grep -q "$pattern" "$out/$name.err" || { cat "$out/$name.err"; exit 1; }
+  if find "$out/$name/runs" -name 'job_*' 2>/dev/null | grep -q .; then echo "FAIL: jobs ran"; exit 1; fi
+}
+
 case $mode in
 maps)
   timeout 300 "$skate" sweep "$here/friction_payload.xml" -j 2 -o "$out/sweep"
@@ -47,24 +61,15 @@ shards)
   # Log level none: no run folder left.
   if find "$out/whole/runs" -mindepth 1 | grep -q .; then echo "FAIL: runs kept at none"; exit 1; fi
   # A bad spec: file, line and what was expected.
-  bad=$out/bad.xml
-  printf '<skate_sweep name="x" format="1">\n  <scenario file="%s"/>\n  <parameter name="gravity" values="1"/>\n</skate_sweep>\n' "$here/short_skate.xml" >"$bad"
-  if "$skate" sweep "$bad" -o "$out/bad" 2>"$out/bad.err"; then echo "FAIL: bad spec ran"; exit 1; fi
-  grep -q "bad.xml:3: unknown parameter 'gravity'" "$out/bad.err" || { cat "$out/bad.err"; exit 1; }
+  refused bad '<parameter name="gravity" values="1"/>' "bad.xml:3: unknown parameter 'gravity'"
   ;;
 dims)
   timeout 300 "$skate" sweep "$here/dims_sweep.xml" -j 2 -o "$out/dims"
   python3 "$here/check_sweep.py" dims "$out/dims"
   # A plugin parameter its plugin does not take: refused once, before any job, naming the
   # spec's line and the plugin's list.
-  bad=$out/bad_param.xml
-  printf '<skate_sweep name="x" format="1">\n  <scenario file="%s"/>\n  <parameter name="planner/no_such_param" values="1"/>\n</skate_sweep>\n' "$here/short_skate.xml" >"$bad"
-  if "$skate" sweep "$bad" -o "$out/bad_param" 2>"$out/bad_param.err"; then
-    echo "FAIL: an unknown plugin parameter ran"; exit 1
-  fi
-  grep -q "bad_param.xml:3: planner/no_such_param: .*unknown parameter; this plugin reads" \
-    "$out/bad_param.err" || { cat "$out/bad_param.err"; exit 1; }
-  if find "$out/bad_param/runs" -name 'job_*' | grep -q .; then echo "FAIL: jobs ran"; exit 1; fi
+  refused bad_param '<parameter name="planner/no_such_param" values="1"/>' \
+    "bad_param.xml:3: planner/no_such_param: .*unknown parameter; this plugin reads"
   ;;
 payload)
   timeout 300 "$skate" sweep "$here/payload_sweep.xml" -j 2 -o "$out/payload"
@@ -79,13 +84,8 @@ payload)
   grep -q "joint 'LF_HFE' push torque / effort limit" "$out/heavy.out" || { cat "$out/heavy.out"; exit 1; }
   cat "$out/heavy.out"
   # payload_declared is 0 or 1.
-  bad=$out/bad_declared.xml
-  printf '<skate_sweep name="x" format="1">\n  <scenario file="%s"/>\n  <parameter name="payload_declared" values="0 0.5"/>\n</skate_sweep>\n' "$here/short_skate.xml" >"$bad"
-  if "$skate" sweep "$bad" -o "$out/bad_declared" 2>"$out/bad_declared.err"; then
-    echo "FAIL: payload_declared 0.5 ran"; exit 1
-  fi
-  grep -q "bad_declared.xml:3: parameter 'payload_declared': expected values 0 .* or 1 (declared), got 0.5" \
-    "$out/bad_declared.err" || { cat "$out/bad_declared.err"; exit 1; }
+  refused bad_declared '<parameter name="payload_declared" values="0 0.5"/>' \
+    "bad_declared.xml:3: parameter 'payload_declared': expected values 0 .* or 1 (declared), got 0.5"
   ;;
 k8s)
   "$skate" sweep "$here/small_sweep.xml" --k8s --shards 3 -j 1 -o "$out/k8s_sweep" >/dev/null

@@ -15,17 +15,7 @@ source "$source_dir/tests/teleop/teleop_common.sh"
 cleanup() { kill_all; rm -rf "$work"; }
 trap cleanup EXIT
 robot=$source_dir/configs/robots/anymal_b_wheels.xml
-mkdir -p "$work/host" "$work/sim"
-"${rt_robot[@]}" "$bin/skate-host" "$robot" --realtime --sensor-timeout 0.5 --duration 20 --domain "$domain" \
-  --report "$work/host" 2>"$work/host.err" &
-host=$!
-pids+=("$host")
-sleep 1
-"${rt_robot[@]}" "$bin/skate-sim" "$robot" --realtime --duration 20 --domain "$domain" \
-  --report "$work/sim" --quiet 2>"$work/sim.err" &
-sim=$!
-pids+=("$sim")
-wait_robot_time "$work/host.err" 1.00 30  # drive only once the robot runs
+start_rt_robot "$bin" "$robot" "$domain" 20 "$work"  # drive only once the robot runs
 timeout 60 "$subscriber" --domain "$domain" --seconds 14 --odom-csv "$work/odom.csv" >"$work/sub.out" &
 sub=$!
 pids+=("$sub")

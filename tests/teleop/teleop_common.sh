@@ -69,3 +69,22 @@ wait_robot_time() {
     sleep 0.2
   done
 }
+
+# start_rt_robot BIN ROBOT DOMAIN DURATION OUT: skate-host then skate-sim in real time with their
+# defaults (but --sensor-timeout 0.5: a CI machine stalls a process past the 0.1 s a robot is
+# given), reports and stderr in OUT/host and OUT/sim; sets `host` and `sim` to their pids and
+# returns once the host's robot time reached 1 s (at most 30 s).
+start_rt_robot() {
+  local bin=$1 robot=$2 domain=$3 duration=$4 out=$5
+  mkdir -p "$out/host" "$out/sim"
+  "${rt_robot[@]}" "$bin/skate-host" "$robot" --realtime --sensor-timeout 0.5 --duration "$duration" \
+    --domain "$domain" --report "$out/host" 2>"$out/host.err" &
+  host=$!
+  pids+=("$host")
+  sleep 1  # the host first: the sim's first sensors are answered at once
+  "${rt_robot[@]}" "$bin/skate-sim" "$robot" --realtime --duration "$duration" --domain "$domain" \
+    --report "$out/sim" --quiet 2>"$out/sim.err" &
+  sim=$!
+  pids+=("$sim")
+  wait_robot_time "$out/host.err" 1.00 30
+}

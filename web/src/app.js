@@ -296,6 +296,16 @@ function view(data, frames, live) {
     showPlan: (on) => { planBox.checked = on; draw(); },
     background: kBackground,
     canvas: renderer.domElement,
+    // The canvas as drawn: {width, height, data (RGBA bytes, rows from the top)}.
+    readPixels: () => {
+      const source = renderer.domElement;
+      const copy = document.createElement('canvas');
+      copy.width = source.width;
+      copy.height = source.height;
+      const context = copy.getContext('2d');
+      context.drawImage(source, 0, 0);
+      return context.getImageData(0, 0, copy.width, copy.height);
+    },
     plots: plots.summary,
     frameCount: frames.count,
   };

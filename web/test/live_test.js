@@ -13,7 +13,8 @@
 
 'use strict';
 const puppeteer = require('puppeteer-core');
-const {pointOnTorso, torsoPixelsAt, torsoShapesCentre} = require('./page_checks.js');
+const {launchBrowser, pointOnTorso, runTest, torsoPixelsAt, torsoShapesCentre} =
+    require('./page_checks.js');
 
 const kTolerancePx = 5;
 const kTimeoutMs = 60000;
@@ -44,13 +45,7 @@ async function main() {
     console.log(`${ok ? 'ok  ' : 'FAIL'} ${what}`);
     if (!ok) failures.push(what);
   };
-  const browser = await puppeteer.launch({
-    executablePath: args.chromium,
-    headless: true,
-    args: ['--no-sandbox', '--disable-gpu-sandbox', '--use-angle=swiftshader',
-           '--enable-unsafe-swiftshader'],
-    timeout: kTimeoutMs,
-  });
+  const browser = await launchBrowser(puppeteer, args.chromium, kTimeoutMs);
   try {
     const page = await browser.newPage();
     const errors = [];
@@ -135,16 +130,4 @@ async function main() {
   return failures;
 }
 
-const watchdog = setTimeout(() => {
-  console.error('FAIL the test did not finish in 120 s');
-  process.exit(1);
-}, 120000);
-main().then((failures) => {
-  clearTimeout(watchdog);
-  console.log(failures.length ? `${failures.length} check(s) failed` : 'all checks passed');
-  process.exit(failures.length ? 1 : 0);
-}).catch((e) => {
-  clearTimeout(watchdog);
-  console.error('FAIL ' + (e && e.stack ? e.stack : e));
-  process.exit(1);
-});
+runTest(main, 120);

@@ -28,13 +28,8 @@ async function torsoPixelsAt(page, t) {
       slider.dispatchEvent(new Event('input'));
     }
     const view = window.skateView;
-    const source = view.canvas;
-    const canvas = document.createElement('canvas');
-    canvas.width = source.width;
-    canvas.height = source.height;
-    const context = canvas.getContext('2d');
-    context.drawImage(source, 0, 0);
-    const pixels = context.getImageData(0, 0, canvas.width, canvas.height).data;
+    const canvas = view.readPixels();
+    const pixels = canvas.data;
     const key = [(view.torsoColour >> 16) & 255, (view.torsoColour >> 8) & 255,
                  view.torsoColour & 255];
     const background = [(view.background >> 16) & 255, (view.background >> 8) & 255,
@@ -74,13 +69,7 @@ async function torsoShapesCentre(page) {
 // In the page: how many canvas pixels are within 12 (summed over RGB) of `colour` (0xRRGGBB).
 async function colourPixels(page, colour) {
   return page.evaluate((c) => {
-    const source = window.skateView.canvas;
-    const canvas = document.createElement('canvas');
-    canvas.width = source.width;
-    canvas.height = source.height;
-    const context = canvas.getContext('2d');
-    context.drawImage(source, 0, 0);
-    const pixels = context.getImageData(0, 0, canvas.width, canvas.height).data;
+    const pixels = window.skateView.readPixels().data;
     const key = [(c >> 16) & 255, (c >> 8) & 255, c & 255];
     let n = 0;
     for (let o = 0; o < pixels.length; o += 4) {
@@ -92,4 +81,34 @@ async function colourPixels(page, colour) {
   }, colour);
 }
 
-module.exports = {colourPixels, pointOnTorso, torsoPixelsAt, torsoShapesCentre};
+// Debian's Chromium, headless, WebGL 2 in software (SwiftShader); file:// pages may read files.
+async function launchBrowser(puppeteer, chromium, timeoutMs) {
+  return puppeteer.launch({
+    executablePath: chromium,
+    headless: true,
+    args: ['--no-sandbox', '--disable-gpu-sandbox', '--use-angle=swiftshader',
+           '--enable-unsafe-swiftshader', '--allow-file-access-from-files'],
+    timeout: timeoutMs,
+  });
+}
+
+// Runs a test's main() (resolving to its list of failures) under a watchdog: exit 0 when none
+// failed, 1 otherwise or on an exception or when it outlives `seconds`.
+function runTest(main, seconds) {
+  const watchdog = setTimeout(() => {
+    console.error(`FAIL the test did not finish in ${seconds} s`);
+    process.exit(1);
+  }, seconds * 1000);
+  main().then((failures) => {
+    clearTimeout(watchdog);
+    console.log(failures.length ? `${failures.length} check(s) failed` : 'all checks passed');
+    process.exit(failures.length ? 1 : 0);
+  }).catch((e) => {
+    clearTimeout(watchdog);
+    console.error('FAIL ' + (e && e.stack ? e.stack : e));
+    process.exit(1);
+  });
+}
+
+module.exports = {colourPixels, launchBrowser, pointOnTorso, runTest, torsoPixelsAt,
+                  torsoShapesCentre};

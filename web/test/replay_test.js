@@ -19,7 +19,8 @@
 const fs = require('fs');
 const path = require('path');
 const puppeteer = require('puppeteer-core');
-const {colourPixels, pointOnTorso, torsoPixelsAt, torsoShapesCentre} = require('./page_checks.js');
+const {colourPixels, launchBrowser, pointOnTorso, runTest, torsoPixelsAt, torsoShapesCentre} =
+    require('./page_checks.js');
 
 const kTolerancePx = 5;
 const kTimeoutMs = 60000;
@@ -83,13 +84,7 @@ async function main() {
     if (!ok) failures.push(what);
   };
 
-  const browser = await puppeteer.launch({
-    executablePath: args.chromium,
-    headless: true,
-    args: ['--no-sandbox', '--disable-gpu-sandbox', '--use-angle=swiftshader',
-           '--enable-unsafe-swiftshader', '--allow-file-access-from-files'],
-    timeout: kTimeoutMs,
-  });
+  const browser = await launchBrowser(puppeteer, args.chromium, kTimeoutMs);
   try {
     const page = await browser.newPage();
     const errors = [];
@@ -212,16 +207,4 @@ async function main() {
   return failures;
 }
 
-const watchdog = setTimeout(() => {
-  console.error('FAIL the test did not finish in 150 s');
-  process.exit(1);
-}, 150000);
-main().then((failures) => {
-  clearTimeout(watchdog);
-  console.log(failures.length ? `${failures.length} check(s) failed` : 'all checks passed');
-  process.exit(failures.length ? 1 : 0);
-}).catch((e) => {
-  clearTimeout(watchdog);
-  console.error('FAIL ' + (e && e.stack ? e.stack : e));
-  process.exit(1);
-});
+runTest(main, 150);
