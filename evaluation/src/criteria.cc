@@ -104,6 +104,7 @@ const std::vector<std::string>& MetricNames() {
       "roll_pitch",
       "speed_error",
       "step_turn_heading_change",
+      "step_turn_path_length",
       "stop_distance",
       "stop_speed",
       "stop_time",

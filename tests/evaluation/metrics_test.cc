@@ -200,6 +200,31 @@ TEST(HeadingMetrics, TurnRadiusOfAGlidingTurn) {
   EXPECT_EQ(straight.values.count("turn_radius"), 0u);
 }
 
+// A stepping turn's torso path to 90°: the drift and sway, not the physics steps' vibration.
+TEST(HeadingMetrics, StepTurnPathToNinetyDegrees) {
+  SyntheticRun run;
+  run.duration = 10.0;
+  run.truth = [](double t, Row* r) {
+    const double s = std::max(0.0, t - 1.0);
+    (*r)[Col(g::kP_IB_I, "", 0)] = 0.05 * s + 5e-4 * std::sin(2 * kPi * 300.0 * t);
+    test::SetYaw(r, g::kQ_IB, 0.3 * s);
+  };
+  run.plan = [](double t, Row* r) {
+    (*r)[Col(logs::plan::kMode)] = static_cast<double>(SkateMode::kStand);
+    (*r)[Col(logs::plan::kYawRate)] = t >= 1.0 ? 0.3 : 0.0;
+  };
+  Metrics m;
+  HeadingMetrics(run.Build(), run.info, &m);
+  // 90° after (pi/2) / 0.3 = 5.236 s of turning, 5 cm/s: 0.262 m (a 1.2 kHz sum of the
+  // 0.5 mm vibration would add 3.1 m).
+  EXPECT_NEAR(m.values.at("step_turn_path_length"), 0.05 * (kPi / 2) / 0.3, 0.006);
+  // A turn short of 90°: not evaluable.
+  run.duration = 5.0;
+  Metrics short_turn;
+  HeadingMetrics(run.Build(), run.info, &short_turn);
+  EXPECT_EQ(short_turn.values.count("step_turn_path_length"), 0u);
+}
+
 TEST(SkateContactMetrics, RollingWithoutSlipAndClawsOnlyInPushes) {
   SyntheticRun run = Straight(0.5);
   run.info.wheel_radius = 0.04;

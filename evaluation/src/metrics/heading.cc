@@ -51,6 +51,27 @@ void TurnRadius(const RunLogs& logs, const RunInfo& info, const std::vector<doub
   if (r2 > 0.0 && std::isfinite(r2)) m->values["turn_radius"] = std::sqrt(r2);
 }
 
+// How far the torso travels in a stepping turn before it has turned 90°: its horizontal path
+// from the first tick standing with a yaw rate, sampled at 10 Hz (the sway of the shifts
+// counts; the physics steps' vibration, which a 1.2 kHz sum would add up to metres, does not).
+// Not set when the turn never reaches 90°.
+void StepTurnPath(const LogTable& gt, const RunInfo& info, const std::vector<double>& heading,
+                  size_t start, Metrics* m) {
+  const int c_p = gt.Column(g::kP_IB_I);
+  const size_t stride = std::max<size_t>(1, static_cast<size_t>(std::lround(info.physics_hz / 10)));
+  double path = 0.0;
+  Eigen::Vector2d last(gt.At(start, c_p), gt.At(start, c_p + 1));
+  for (size_t r = start + stride; r < gt.rows(); r += stride) {
+    const Eigen::Vector2d p(gt.At(r, c_p), gt.At(r, c_p + 1));
+    path += (p - last).norm();
+    last = p;
+    if (std::abs(heading[r] - heading[start]) >= internal::kPi / 2) {
+      m->values["step_turn_path_length"] = path;
+      return;
+    }
+  }
+}
+
 }  // namespace
 
 void HeadingMetrics(const RunLogs& logs, const RunInfo& info, Metrics* m) {
@@ -67,6 +88,7 @@ void HeadingMetrics(const RunLogs& logs, const RunInfo& info, Metrics* m) {
     if (mode == SkateMode::kStand && std::abs(plan.At(k, p_rate)) > 1e-3) {
       const size_t r = std::min(n - 1, k * static_cast<size_t>(info.substeps()));
       m->values["step_turn_heading_change"] = std::abs(heading[n - 1] - heading[r]);
+      StepTurnPath(logs.ground_truth, info, heading, r, m);
       break;
     }
   }
