@@ -27,8 +27,14 @@ set_tests_properties(cli.view_bad_report PROPERTIES LABELS unit TIMEOUT 60)
 
 # The live view (skate view --live) in the browser while a real-time robot skates: real time,
 # so alone on the machine (RUN_SERIAL); about 25 s.
-skate_test_domains(live_domain 1)
+# With --truth, the ground truth's torso pose and contact forces.
+skate_test_domains(live_domain 2)
+math(EXPR live_truth_domain "${live_domain} + 1")
 add_test(NAME browser.live
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/live_test.sh ${PROJECT_BINARY_DIR}/bin
-                 ${PROJECT_SOURCE_DIR} ${browser_reports}/live ${live_domain})
-set_tests_properties(browser.live PROPERTIES LABELS browser TIMEOUT 150 RUN_SERIAL TRUE)
+                 ${PROJECT_SOURCE_DIR} ${browser_reports}/live ${live_domain} estimate)
+add_test(NAME browser.live_truth
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/live_test.sh ${PROJECT_BINARY_DIR}/bin
+                 ${PROJECT_SOURCE_DIR} ${browser_reports}/live_truth ${live_truth_domain} truth)
+set_tests_properties(browser.live browser.live_truth PROPERTIES LABELS browser TIMEOUT 150
+                     RUN_SERIAL TRUE)

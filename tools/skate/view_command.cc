@@ -96,6 +96,9 @@ Command AddViewCommand(CLI::App* parent) {
       ->check(CLI::Range(0, 232));
   app->add_option("--profile", o->live_options.profile,
                   "--live: loopback or lan (default the config's)");
+  app->add_flag("--truth", o->live_options.truth,
+                "--live: also read the simulator's ground truth (the true torso pose and contact "
+                "forces); the view then counts as a ground-truth reader");
   app->add_option("--duration", o->live_options.duration,
                   "--live: stop after this many seconds of wall time (default: at Ctrl-C)")
       ->check(CLI::Range(0.0, 1e6));

@@ -7,6 +7,7 @@
 #include <deque>
 #include <filesystem>
 #include <fstream>
+#include <memory>
 #include <mutex>
 #include <stdexcept>
 #include <thread>
@@ -120,12 +121,17 @@ class FrameBuilder {
     have_status_ = true;
   }
   void TakeCommand(const transport::Twist& twist) { twist_ = twist; }
+  void TakeTruth(const transport::GroundTruth& truth) {
+    truth_ = truth;
+    have_truth_ = true;
+  }
   bool have_joints() const { return have_joints_; }
 
   std::string Event(const transport::Ros2Odometry& odom) {
+    // The torso: the estimate, or with the ground truth the simulator's.
     Eigen::Isometry3d X_IB = Eigen::Isometry3d::Identity();
-    X_IB.linear() = odom.q_IB.normalized().toRotationMatrix();
-    X_IB.translation() = odom.p_IB_I;
+    X_IB.linear() = (have_truth_ ? truth_.q_IB : odom.q_IB).normalized().toRotationMatrix();
+    X_IB.translation() = have_truth_ ? truth_.p_IB_I : odom.p_IB_I;
     model_.UpdateKinematics(X_IB, q_, &data_);
     Json bodies = Json::array(), feet = Json::array(), contacts = Json::array();
     for (const Eigen::Isometry3d& X_IBk : data_.X_IBk) Append(X_IBk, &bodies);
@@ -134,13 +140,18 @@ class FrameBuilder {
     for (int leg = 0; leg < model_.num_legs(); ++leg) {
       const Eigen::Isometry3d X_IF = model_.FramePose(data_, model_.legs()[leg].foot_frame);
       Append(X_IF, &feet);
-      // The status says which legs touch, not with what force: a contact without an arrow.
-      const bool touching = have_status_ && leg < status_.num_legs && status_.in_contact[leg];
+      // The status says which legs touch, not with what force: a contact without an arrow,
+      // unless the ground truth gives the force.
+      const bool truth = have_truth_ && leg < truth_.num_legs;
+      const bool touching = truth
+                                ? truth_.in_contact[leg]
+                                : have_status_ && leg < status_.num_legs && status_.in_contact[leg];
       const LegPhase phase =
           have_status_ && leg < status_.num_legs ? status_.leg_phase[leg] : LegPhase::kStance;
       const double kind = !touching ? 0.0 : !skating ? 3.0 : phase == LegPhase::kPush ? 2.0 : 1.0;
-      for (double v : {X_IF.translation().x(), X_IF.translation().y(), X_IF.translation().z(), 0.0,
-                       0.0, 0.0, kind}) {
+      const Eigen::Vector3d f = truth ? truth_.f_Wi_I[leg] : Eigen::Vector3d::Zero();
+      for (double v : {X_IF.translation().x(), X_IF.translation().y(), X_IF.translation().z(),
+                       f.x(), f.y(), f.z(), kind}) {
         contacts.push_back(v);
       }
       phases.push_back(ToString(phase));
@@ -162,6 +173,7 @@ class FrameBuilder {
                         {"contacts", std::move(contacts)},
                         {"velocities", std::move(velocities)},
                         {"phases", std::move(phases)},
+                        {"source", have_truth_ ? "ground truth" : "estimate"},
                         {"mode", have_status_ ? ToString(status_.mode) : "unknown"},
                         {"fault", have_status_ ? std::string(status_.fault.data()) : ""}};
     return "data: " + frame.dump() + "\n\n";
@@ -174,6 +186,8 @@ class FrameBuilder {
   Eigen::VectorXd q_;
   transport::ControllerStatus status_{};
   transport::Twist twist_{};
+  transport::GroundTruth truth_{};
+  bool have_truth_{false};
   bool have_joints_{false};
   bool have_status_{false};
 };
@@ -284,16 +298,20 @@ int RunLiveView(const LiveOptions& o) {
     transport::Reader<transport::Ros2JointState> joints(participant);
     transport::Reader<transport::ControllerStatus> status(participant);
     transport::Reader<transport::Twist> command(participant);
+    std::unique_ptr<transport::Reader<transport::GroundTruth>> truth;
+    if (o.truth) truth = std::make_unique<transport::Reader<transport::GroundTruth>>(participant);
     std::printf(
-        "skate view --live: %s, domain %d, profile %s: http://127.0.0.1:%d/index.html "
+        "skate view --live: %s, domain %d, profile %s%s: http://127.0.0.1:%d/index.html "
         "(Ctrl-C stops)\n",
-        config.name.c_str(), participant.domain(), participant.profile().c_str(), o.port);
+        config.name.c_str(), participant.domain(), participant.profile().c_str(),
+        o.truth ? ", ground truth" : "", o.port);
     std::fflush(stdout);
     FrameBuilder builder(robot);
     transport::Ros2Odometry o_sample;
     transport::Ros2JointState j_sample;
     transport::ControllerStatus s_sample;
     transport::Twist t_sample;
+    auto g_sample = std::make_unique<transport::GroundTruth>();  // large: not on the stack
     const auto end = Clock::now() + std::chrono::duration_cast<Clock::duration>(
                                         std::chrono::duration<double>(o.duration));
     while (runtime::StopSignal() == 0 && (o.duration <= 0.0 || Clock::now() < end)) {
@@ -303,6 +321,7 @@ int RunLiveView(const LiveOptions& o) {
       if (joints.TakeLatest(&j_sample)) builder.TakeJoints(j_sample);
       if (status.TakeLatest(&s_sample)) builder.TakeStatus(s_sample);
       if (command.TakeLatest(&t_sample)) builder.TakeCommand(t_sample);
+      if (truth && truth->TakeLatest(g_sample.get())) builder.TakeTruth(*g_sample);
       if (!builder.have_joints()) continue;  // the legs would be drawn at the nominal pose
       stream.Push(builder.Event(o_sample));
       ++frames;

@@ -2,11 +2,11 @@
 // skate view --live: the replay page fed live over DDS. It subscribes, as an observer that never
 // publishes, to what the host publishes: the estimate (rt/odom), the measured joints
 // (rt/joint_states), the controller's status (skate/controller_status: mode, leg phases,
-// contacts) and the operator's rt/cmd_vel; it never reads the simulator's ground truth, so the
-// ground_truth_readers criterion keeps counting the host alone. Every rt/odom sample becomes one
-// frame (the robot's bodies by forward kinematics of the estimate and the joints), streamed to
-// the page as Server-Sent Events on /events; the page and its scene (robot, skates, world) are
-// served from a folder written like a replay's (docs/view.md).
+// contacts) and the operator's rt/cmd_vel; by default it never reads the simulator's ground
+// truth, so the ground_truth_readers criterion keeps counting the host alone (`truth` below). Every
+// rt/odom sample becomes one frame (the robot's bodies by forward kinematics of the estimate and
+// the joints), streamed to the page as Server-Sent Events on /events; the page and its scene
+// (robot, skates, world) are served from a folder written like a replay's (docs/view.md).
 
 #include <string>
 
@@ -21,6 +21,10 @@ struct LiveOptions {
   std::string profile;       // empty: the config's
   int port{8020};
   double duration{0.0};  // s of wall time, then exit 0; 0: until SIGINT / SIGTERM
+  // Also read the simulator's skate/ground_truth: the torso's true pose and every leg's true
+  // contact force (arrows), the legs still from rt/joint_states. The view is then a
+  // ground-truth reader, which a run's max_ground_truth_readers criterion counts.
+  bool truth{false};
 };
 
 // Serves until the duration or a stop signal; returns the process's exit code (non-zero, with

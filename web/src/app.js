@@ -44,7 +44,7 @@ function main() {
 function startLive(data, status) {
   const frames = new LiveFrames(data);
   const samples = [];  // [receive time (ms, performance.now()), frame time (s)]: for the tests
-  window.skateLive = {samples, rejected: 0, errors: 0};
+  window.skateLive = {samples, rejected: 0, errors: 0, maxForce: 0, source: ''};
   status.textContent = 'live: waiting for the robot (rt/odom)…';
   let page = null;
   const events = new EventSource('events');
@@ -56,6 +56,11 @@ function startLive(data, status) {
       return;
     }
     samples.push([performance.now(), frame.t]);
+    for (let leg = 0; leg < frames.numLegs; ++leg) {
+      const c = frame.contacts.slice(7 * leg + 3, 7 * leg + 6);
+      window.skateLive.maxForce = Math.max(window.skateLive.maxForce, Math.hypot(...c));
+    }
+    window.skateLive.source = frame.source;
     if (samples.length > 20000) samples.splice(0, samples.length - 20000);
     if (!page) page = view(data, frames, {status});
     page.onFrame(frame);
@@ -147,8 +152,10 @@ function view(data, frames, live) {
                                   (t) => setTime(t));
   let lastTorso = null;
 
+  let drawnK = 0;  // the frame on the canvas (live frames are drawn once per animation frame)
   function draw() {
     const k = frames.index(time);
+    drawnK = k;
     robot.pose(frames, k, forcesBox.checked, velocitiesBox.checked, planBox.checked);
     const torso = frames.torsoPosition(k);
     if (followBox.checked && lastTorso) {
@@ -189,7 +196,7 @@ function view(data, frames, live) {
   });
 
   // Live: every frame moves the timeline's end; while playing the scene shows the newest.
-  let framesPerSecond = 0, windowStart = performance.now(), inWindow = 0;
+  let framesPerSecond = 0, windowStart = performance.now(), inWindow = 0, drawPending = false;
   function onFrame(frame) {
     slider.min = frames.t0;
     slider.max = frames.t1;
@@ -200,8 +207,17 @@ function view(data, frames, live) {
       windowStart = now;
       inWindow = 0;
     }
-    if (playing) setTime(frames.t1);
-    status.textContent = `live: t = ${frame.t.toFixed(2)} s, ${framesPerSecond.toFixed(0)} ` +
+    // Drawn at the display's pace, not the stream's: a slow machine skips frames, not falls
+    // behind.
+    if (playing && !drawPending) {
+      drawPending = true;
+      requestAnimationFrame(() => {
+        drawPending = false;
+        if (playing) setTime(frames.t1);
+      });
+    }
+    status.textContent = `live (${frame.source}): t = ${frame.t.toFixed(2)} s, ` +
+        `${framesPerSecond.toFixed(0)} ` +
         `frames/s, mode ${frame.mode}, legs ${frame.phases.join(' ')}` +
         (frame.fault ? `, FAULT: ${frame.fault}` : '');
   }
@@ -239,11 +255,11 @@ function view(data, frames, live) {
       const c = renderer.domElement;
       return [(v.x + 1) / 2 * c.clientWidth, (1 - v.y) / 2 * c.clientHeight];
     },
-    frameTime: () => frames.time(frames.index(time)),
+    frameTime: () => frames.time(drawnK),
     // The torso's pose in the frame drawn: p (m, in I) and q = [w, x, y, z].
     torsoPose: () => {
       const p = new THREE.Vector3(), q = new THREE.Quaternion();
-      frames.bodyPose(frames.index(time), 0, p, q);
+      frames.bodyPose(drawnK, 0, p, q);
       return {p: p.toArray(), q: [q.w, q.x, q.y, q.z]};
     },
     // What the scene holds, for the tests: the skates' primitive kinds, the contact kinds of

@@ -8,7 +8,11 @@
 //     more than 10 px;
 // and keeps a screenshot. Exit 0 pass, 1 a check failed (each failure printed), 2 bad use.
 //
-// node live_test.js URL [--seconds 4] [--min-rate 20] [--screenshot OUT.png]
+//   - the frames' source is --expect-source (estimate; "ground truth" with skate view --truth),
+//     and with --expect-forces N some contact force above N newtons reached the page;
+//
+// node live_test.js URL [--seconds 4] [--min-rate 20] [--expect-source S] [--expect-forces N]
+//      [--screenshot OUT.png]
 //      [--chromium /usr/bin/chromium]
 
 'use strict';
@@ -21,12 +25,14 @@ const kTimeoutMs = 60000;
 
 function parseArgs(argv) {
   const args = {seconds: 4, minRate: 20, screenshot: null, chromium: '/usr/bin/chromium',
-                positional: []};
+                expectForces: 0, expectSource: 'estimate', positional: []};
   for (let i = 0; i < argv.length; ++i) {
     if (argv[i] === '--seconds') args.seconds = Number(argv[++i]);
     else if (argv[i] === '--min-rate') args.minRate = Number(argv[++i]);
     else if (argv[i] === '--screenshot') args.screenshot = argv[++i];
     else if (argv[i] === '--chromium') args.chromium = argv[++i];
+    else if (argv[i] === '--expect-forces') args.expectForces = Number(argv[++i]);
+    else if (argv[i] === '--expect-source') args.expectSource = argv[++i];
     else args.positional.push(argv[i]);
   }
   if (args.positional.length !== 1 || !(args.seconds > 0) || !(args.minRate > 0)) {
@@ -119,6 +125,17 @@ async function main() {
     check(error <= kTolerancePx,
           `... as its pose projects (${expected.map((v) => v.toFixed(1))} px): ` +
           `${error.toFixed(2)} px apart (at most ${kTolerancePx})`);
+    const live = await page.evaluate(() => ({source: window.skateLive.source,
+                                             maxForce: window.skateLive.maxForce}));
+    check(live.source === args.expectSource,
+          `the frames' source: ${live.source} (expected ${args.expectSource})`);
+    if (args.expectForces > 0) {
+      check(live.maxForce > args.expectForces,
+            `the largest contact force on the page: ${live.maxForce.toFixed(1)} N ` +
+            `(above ${args.expectForces})`);
+    } else {
+      check(live.maxForce === 0, `no contact force without the ground truth (${live.maxForce} N)`);
+    }
     check(errors.length === 0, `no console error${errors.length ? ': ' + errors.join(' | ') : ''}`);
     if (args.screenshot) {
       await page.screenshot({path: args.screenshot, fullPage: true});
