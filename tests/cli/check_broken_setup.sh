@@ -13,7 +13,7 @@ expect_failure() {  # expect_failure NAME PATTERN COMMAND...
   local name=$1 pattern=$2 status=0 out
   shift 2
   out=$("$@" 2>&1) || status=$?
-  echo "$out" | head -n 8
+  head -n 8 <<<"$out"  # not a pipe: head leaving early must not SIGPIPE a writer under pipefail
   [[ $status -ne 0 ]] || { echo "$name: expected a non-zero exit"; exit 1; }
   grep -qE "$pattern" <<<"$out" || { echo "$name: expected /$pattern/ in the output"; exit 1; }
   echo "ok: $name (exit $status)"

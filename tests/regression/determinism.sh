@@ -25,7 +25,7 @@ for f in ground_truth.csv sensors.csv estimate.csv plan.csv commands.csv; do
       echo "identical: $f, DDS run a and $other ($(wc -l <"$out/a/$f") lines)"
     else
       echo "DIFFERENT: $f, DDS run a and $other"
-      cmp "$out/a/$f" "$out/$other/$f" | head -3
+      cmp "$out/a/$f" "$out/$other/$f" | head -3 || true
       status=1
     fi
   done

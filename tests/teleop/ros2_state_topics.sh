@@ -23,7 +23,7 @@ timeout 40 "$publisher" --domain "$domain" --forward 0.3 --seconds 9 --rate 20 >
 sub_status=0
 wait_bounded "$sub" 40 || sub_status=$?
 cat "$work/sub.out" | grep -v "^tf " || true
-grep "^tf " "$work/sub.out" | head -5
+grep -m 5 "^tf " "$work/sub.out" || true
 echo "tf transforms in the first message: $(grep -c '^tf ' "$work/sub.out")"
 host_status=0
 wait_bounded "$host" 60 || host_status=$?
