@@ -17,7 +17,7 @@
 
 'use strict';
 const puppeteer = require('puppeteer-core');
-const {launchBrowser, pointOnTorso, runTest, torsoPixelsAt, torsoShapesCentre} =
+const {launchBrowser, openPage, pointOnTorso, runTest, torsoPixelsAt, torsoShapesCentre} =
     require('./page_checks.js');
 
 const kTolerancePx = 5;
@@ -53,16 +53,8 @@ async function main() {
   };
   const browser = await launchBrowser(puppeteer, args.chromium, kTimeoutMs);
   try {
-    const page = await browser.newPage();
-    const errors = [];
-    page.on('console', (m) => { if (m.type() === 'error') errors.push(m.text()); });
-    page.on('pageerror', (e) => errors.push(String(e)));
-    await page.setViewport({width: 1200, height: 1000, deviceScaleFactor: 1});
     const url = `${args.positional[0]}?camera=fixed`;
-    await page.goto(url, {waitUntil: 'load', timeout: kTimeoutMs});
-    await page.waitForFunction(() => document.body.dataset.ready === '1' || !!document
-        .getElementById('status').textContent.startsWith('error'), {timeout: kTimeoutMs});
-    const ready = await page.evaluate(() => document.body.dataset.ready === '1');
+    const {page, errors, ready} = await openPage(browser, url, kTimeoutMs);
     check(ready, `the page set itself up on its first frame (${url})`);
     if (!ready) return failures.concat(errors);
 

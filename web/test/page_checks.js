@@ -92,6 +92,21 @@ async function launchBrowser(puppeteer, chromium, timeoutMs) {
   });
 }
 
+// A 1200 x 1000 page at `url`, its console errors and uncaught exceptions collected into
+// `errors`, waited on until it set itself up (or said error): {page, errors, ready}.
+async function openPage(browser, url, timeoutMs) {
+  const page = await browser.newPage();
+  const errors = [];
+  page.on('console', (m) => { if (m.type() === 'error') errors.push(m.text()); });
+  page.on('pageerror', (e) => errors.push(String(e)));
+  await page.setViewport({width: 1200, height: 1000, deviceScaleFactor: 1});
+  await page.goto(url, {waitUntil: 'load', timeout: timeoutMs});
+  await page.waitForFunction(() => document.body.dataset.ready === '1' || !!document
+      .getElementById('status').textContent.startsWith('error'), {timeout: timeoutMs});
+  const ready = await page.evaluate(() => document.body.dataset.ready === '1');
+  return {page, errors, ready};
+}
+
 // Runs a test's main() (resolving to its list of failures) under a watchdog: exit 0 when none
 // failed, 1 otherwise or on an exception or when it outlives `seconds`.
 function runTest(main, seconds) {
@@ -110,5 +125,5 @@ function runTest(main, seconds) {
   });
 }
 
-module.exports = {colourPixels, launchBrowser, pointOnTorso, runTest, torsoPixelsAt,
+module.exports = {colourPixels, launchBrowser, openPage, pointOnTorso, runTest, torsoPixelsAt,
                   torsoShapesCentre};

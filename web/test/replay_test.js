@@ -19,7 +19,8 @@
 const fs = require('fs');
 const path = require('path');
 const puppeteer = require('puppeteer-core');
-const {colourPixels, launchBrowser, pointOnTorso, runTest, torsoPixelsAt, torsoShapesCentre} =
+const {colourPixels, launchBrowser, openPage, pointOnTorso, runTest, torsoPixelsAt,
+       torsoShapesCentre} =
     require('./page_checks.js');
 
 const kTolerancePx = 5;
@@ -86,15 +87,8 @@ async function main() {
 
   const browser = await launchBrowser(puppeteer, args.chromium, kTimeoutMs);
   try {
-    const page = await browser.newPage();
-    const errors = [];
-    page.on('console', (m) => { if (m.type() === 'error') errors.push(m.text()); });
-    page.on('pageerror', (e) => errors.push(String(e)));
-    await page.setViewport({width: 1200, height: 1000, deviceScaleFactor: 1});
-    await page.goto(`file://${index}?camera=fixed&t=2`, {waitUntil: 'load', timeout: kTimeoutMs});
-    await page.waitForFunction(() => document.body.dataset.ready === '1' || !!document
-        .getElementById('status').textContent.startsWith('error'), {timeout: kTimeoutMs});
-    const ready = await page.evaluate(() => document.body.dataset.ready === '1');
+    const {page, errors, ready} =
+        await openPage(browser, `file://${index}?camera=fixed&t=2`, kTimeoutMs);
     check(ready, 'the page set itself up');
     if (!ready) {
       console.log('status: ' + await page.evaluate(
