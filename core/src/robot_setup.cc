@@ -24,9 +24,10 @@ std::vector<FrameMass> PayloadMasses(const PayloadSpec& p) {
   return {{"", p.mass, p.p_BP_B, i * Eigen::Matrix3d::Identity()}};
 }
 
-std::vector<FrameMass> ModelMasses(const SkateGeometry& geometry, const RobotConfig& config) {
-  std::vector<FrameMass> masses = SkateMasses(geometry, config.legs);
-  for (FrameMass& m : PayloadMasses(config.payload)) masses.push_back(std::move(m));
+std::vector<FrameMass> ModelMasses(const SkateGeometry& geometry,
+                                   const std::vector<LegConfig>& legs, const PayloadSpec& payload) {
+  std::vector<FrameMass> masses = SkateMasses(geometry, legs);
+  for (FrameMass& m : PayloadMasses(payload)) masses.push_back(std::move(m));
   return masses;
 }
 
@@ -131,8 +132,8 @@ ConfiguredRobot ConfigureRobot(const RobotConfig& config, PluginLoader& loader, 
   context.sensors = &c.sensors;
 
   robot.skate = CreateAndConfigure<SkateModel>(loader, c.skate, c, context);
-  robot.model = std::make_unique<RobotModel>(
-      RobotModel::FromUrdf(c.urdf_file, c.legs, ModelMasses(robot.skate->Geometry(), c)));
+  robot.model = std::make_unique<RobotModel>(RobotModel::FromUrdf(
+      c.urdf_file, c.legs, ModelMasses(robot.skate->Geometry(), c.legs, c.payload)));
   if (parts == RobotParts::kSkateOnly) return robot;
 
   context.model = robot.model.get();

@@ -22,7 +22,7 @@ namespace skate::sim {
 
 SimRobotDescription SimRobotDescription::FromConfig(const RobotConfig& config,
                                                     const SkateGeometry& skate) {
-  return SimRobotDescription{config.urdf_file,           config.legs,    skate, config.file,
+  return SimRobotDescription{config.urdf_file,           config.legs,   skate, config.file,
                              config.skate.params.line(), config.payload};
 }
 
@@ -40,19 +40,13 @@ btScalar MinFriction(const btCollisionObject* a, const btCollisionObject* b) {
 }
 btScalar ZeroRestitution(const btCollisionObject*, const btCollisionObject*) { return 0; }
 
-// The declared payload rides on the base body in both models (the controller knows it).
-std::vector<FrameMass> WithPayload(std::vector<FrameMass> masses, const PayloadSpec& payload) {
-  for (FrameMass& m : PayloadMasses(payload)) masses.push_back(std::move(m));
-  return masses;
-}
-
-std::vector<FrameMass> RigidMountMasses(const SkateGeometry& skate,
-                                        const std::vector<LegConfig>& legs) {
+// The skate's rigid mounts only: its other primitives are links of their own in Bullet.
+SkateGeometry RigidMounts(const SkateGeometry& skate) {
   SkateGeometry mounts;
   for (const SkatePrimitive& p : skate.primitives) {
     if (p.kind == SkatePrimitive::Kind::kMount) mounts.primitives.push_back(p);
   }
-  return SkateMasses(mounts, legs);
+  return mounts;
 }
 
 }  // namespace
@@ -119,12 +113,11 @@ Simulator::Simulator(const SimRobotDescription& robot, const WorldDescription& w
     throw std::invalid_argument("SimOptions::physics_hz must be positive");
   }
   dt_ = 1.0 / options.physics_hz;
-  model_ = std::make_unique<RobotModel>(
-      RobotModel::FromUrdf(robot.urdf_file, robot.legs,
-                           WithPayload(SkateMasses(robot.skate, robot.legs), robot.payload)));
+  model_ = std::make_unique<RobotModel>(RobotModel::FromUrdf(
+      robot.urdf_file, robot.legs, ModelMasses(robot.skate, robot.legs, robot.payload)));
   const RobotModel rigid_model =
       RobotModel::FromUrdf(robot.urdf_file, robot.legs,
-                           WithPayload(RigidMountMasses(robot.skate, robot.legs), robot.payload));
+                           ModelMasses(RigidMounts(robot.skate), robot.legs, robot.payload));
 
   gCalculateCombinedFrictionCallback = &MinFriction;
   gCalculateCombinedRestitutionCallback = &ZeroRestitution;

@@ -24,14 +24,7 @@ void WriteRegressIndex(const RegressOptions& o, const std::vector<RegressRun>& r
     entry.pass = r.have_summary && r.pass;
     entry.failed =
         r.have_summary ? r.failed : "no summary (exit " + std::to_string(r.exit_code) + ")";
-    try {
-      view::ReplayOptions replay;
-      replay.report_dir = r.report;
-      replay.assets_dir = view::DefaultAssetsDir(ExecutableDir());
-      entry.replay = fs::relative(view::WriteReplay(replay), dir).string();
-    } catch (const std::exception& e) {
-      entry.replay_error = e.what();
-    }
+    view::LinkReplay(r.report, view::DefaultAssetsDir(ExecutableDir()), dir.string(), &entry);
     index.runs.push_back(entry);
   }
   std::ifstream table(dir / "table1.md");

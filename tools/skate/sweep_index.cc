@@ -44,14 +44,7 @@ void WriteSweepIndex(const std::string& dir_name, const SweepInfo& info,
       entry.replay_error =
           "log level " + info.log_level + ": no logs kept (log level full keeps them)";
     } else {
-      try {
-        view::ReplayOptions replay;
-        replay.report_dir = run.string();
-        replay.assets_dir = view::DefaultAssetsDir(ExecutableDir());
-        entry.replay = fs::relative(view::WriteReplay(replay), dir).string();
-      } catch (const std::exception& e) {
-        entry.replay_error = e.what();
-      }
+      view::LinkReplay(run.string(), view::DefaultAssetsDir(ExecutableDir()), dir.string(), &entry);
     }
     index.runs.push_back(entry);
   }

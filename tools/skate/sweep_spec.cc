@@ -249,10 +249,22 @@ std::string FormatValue(double v) {
   return text;
 }
 
+JobPayload PayloadOf(const SweepSpec& spec, const SweepJob& job) {
+  JobPayload out;
+  for (std::size_t i = 0; i < spec.parameters.size(); ++i) {
+    const std::string& name = spec.parameters[i].name;
+    const double v = job.values[i];
+    if (name == "payload_mass") out.mass = v;
+    if (name == "payload_x") out.p_BP_B[0] = v;
+    if (name == "payload_y") out.p_BP_B[1] = v;
+    if (name == "payload_z") out.p_BP_B[2] = v;
+    if (name == "payload_declared") out.declared = v == 1.0;
+  }
+  return out;
+}
+
 std::vector<std::string> RunOptionsOf(const SweepSpec& spec, const SweepJob& job) {
   std::vector<std::string> out = {"--seed", std::to_string(job.seed)};
-  double payload[4] = {0.0, 0.0, 0.0, 0.0};
-  bool declared = false;  // then the job's robot config copy carries it (sweep_variant.h)
   for (std::size_t i = 0; i < spec.parameters.size(); ++i) {
     const std::string& name = spec.parameters[i].name;
     const std::string value = FormatValue(job.values[i]);
@@ -262,21 +274,13 @@ std::vector<std::string> RunOptionsOf(const SweepSpec& spec, const SweepJob& job
       out.insert(out.end(), {"--link-mass-scale", value});
     } else if (name == "initial_yaw") {
       out.insert(out.end(), {"--initial-yaw", value});
-    } else if (name == "payload_mass") {
-      payload[0] = job.values[i];
-    } else if (name == "payload_x") {
-      payload[1] = job.values[i];
-    } else if (name == "payload_y") {
-      payload[2] = job.values[i];
-    } else if (name == "payload_z") {
-      payload[3] = job.values[i];
-    } else if (name == "payload_declared") {
-      declared = job.values[i] == 1.0;
     }
   }
-  if (payload[0] > 0.0 && !declared) {
+  const JobPayload payload = PayloadOf(spec, job);
+  if (payload.mass > 0.0 && !payload.declared) {
     out.push_back("--payload");
-    for (double v : payload) out.push_back(FormatValue(v));
+    out.push_back(FormatValue(payload.mass));
+    for (double v : payload.p_BP_B) out.push_back(FormatValue(v));
   }
   return out;
 }

@@ -67,6 +67,15 @@ SweepJob JobOf(const SweepSpec& spec, std::size_t k);
 // holds what ran).
 std::string FormatValue(double v);
 
+// A job's payload: payload_mass (kg) at payload_x/y/z (m, in B), and whether payload_declared
+// gives it to the controller's model (sweep_variant.h) instead of `skate run --payload`.
+struct JobPayload {
+  double mass{0.0};
+  double p_BP_B[3]{0.0, 0.0, 0.0};
+  bool declared{false};
+};
+JobPayload PayloadOf(const SweepSpec& spec, const SweepJob& job);
+
 // The `skate run` options of a job (--seed, --friction-scale, --payload, --initial-yaw, ...).
 std::vector<std::string> RunOptionsOf(const SweepSpec& spec, const SweepJob& job);
 

@@ -94,15 +94,10 @@ std::string WriteJobScenario(const SweepSpec& spec, const SweepJob& job,
          "a sweep that edits the scenario needs its <robot config> and <world file>");
   }
   double initial_yaw = 0.0;
-  double payload[4] = {0.0, 0.0, 0.0, 0.0};  // kg, then m in B
   for (std::size_t i = 0; i < spec.parameters.size(); ++i) {
-    const std::string& name = spec.parameters[i].name;
-    if (name == "initial_yaw") initial_yaw = job.values[i];
-    if (name == "payload_mass") payload[0] = job.values[i];
-    if (name == "payload_x") payload[1] = job.values[i];
-    if (name == "payload_y") payload[2] = job.values[i];
-    if (name == "payload_z") payload[3] = job.values[i];
+    if (spec.parameters[i].name == "initial_yaw") initial_yaw = job.values[i];
   }
+  const JobPayload payload = PayloadOf(spec, job);
 
   tinyxml2::XMLDocument robot_doc, world_doc;
   bool robot_edited = false, world_edited = false;
@@ -140,16 +135,17 @@ std::string WriteJobScenario(const SweepSpec& spec, const SweepJob& job,
       LoadCopy(robot_file, &robot_edited, &robot_doc);
       tinyxml2::XMLElement* r = robot_doc.RootElement();
       if (!r) Fail(robot_file, 1, "no root element");
-      if (value == 1.0 && payload[0] > 0.0) {
+      if (payload.declared && payload.mass > 0.0) {
         if (const tinyxml2::XMLElement* had = r->FirstChildElement("payload")) {
           Fail(robot_file, had->GetLineNum(),
                "the sweep declares its payload, but the robot config declares one already");
         }
         tinyxml2::XMLElement* p = r->InsertNewChildElement("payload");
-        p->SetAttribute("mass", FormatValue(payload[0]).c_str());
-        p->SetAttribute("xyz", (FormatValue(payload[1]) + " " + FormatValue(payload[2]) + " " +
-                                FormatValue(payload[3]))
-                                   .c_str());
+        const double* xyz = payload.p_BP_B;
+        p->SetAttribute("mass", FormatValue(payload.mass).c_str());
+        p->SetAttribute(
+            "xyz",
+            (FormatValue(xyz[0]) + " " + FormatValue(xyz[1]) + " " + FormatValue(xyz[2])).c_str());
       }
     } else if (name == "incline") {
       const std::string world_file = world->Attribute("file");

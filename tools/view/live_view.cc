@@ -6,7 +6,6 @@
 #include <cstdio>
 #include <deque>
 #include <filesystem>
-#include <fstream>
 #include <memory>
 #include <mutex>
 #include <stdexcept>
@@ -15,6 +14,7 @@
 #include <unistd.h>
 
 #include "replay_scene.h"
+#include "replay_writer.h"
 #include "skate/config/robot_config.h"
 #include "skate/config/scenario_config.h"
 #include "skate/evaluation/json_file.h"
@@ -37,7 +37,6 @@ namespace fs = std::filesystem;
 using evaluation::Json;
 using Clock = std::chrono::steady_clock;
 
-constexpr const char* kAssets[] = {"index.html", "app.js", "app.css"};
 constexpr std::size_t kKeptFrames = 64;  // a client that falls behind skips to these
 
 // The frames as Server-Sent Events text, from the DDS thread to every HTTP client.
@@ -195,13 +194,7 @@ class FrameBuilder {
 // The page's folder: the assets and data.js with the scene and no frames ("live": true).
 void WritePage(const LiveOptions& o, const RobotConfig& config, const ConfiguredRobot& robot,
                const fs::path& out, double rate_hz) {
-  for (const char* asset : kAssets) {
-    if (!fs::exists(fs::path(o.assets_dir) / asset)) {
-      throw std::runtime_error((fs::path(o.assets_dir) / asset).string() +
-                               ": the page is not built (the build bundles web/ with esbuild from "
-                               "web/node_modules: run scripts/install-deps.sh, then build)");
-    }
-  }
+  CheckPageAssets(o.assets_dir);
   const sim::WorldDescription world =
       o.world_file.empty() ? sim::WorldDescription::Flat() : sim::LoadWorld(o.world_file);
   SceneExport scene = ExportRobot(robot);
@@ -220,15 +213,8 @@ void WritePage(const LiveOptions& o, const RobotConfig& config, const Configured
                      {"legs", std::move(scene.legs)},
                      {"skipped", scene.skipped},
                      {"world", ExportWorld(world)}};
-  fs::create_directories(out);
-  for (const char* asset : kAssets) {
-    fs::copy_file(fs::path(o.assets_dir) / asset, out / asset,
-                  fs::copy_options::overwrite_existing);
-  }
-  std::ofstream stream(out / "data.js", std::ios::binary | std::ios::trunc);
-  stream << "// The live view's scene (skate view --live); the frames come on /events.\n"
-         << "window.SKATE_DATA = " << data.dump() << ";\n";
-  if (!stream) throw std::runtime_error((out / "data.js").string() + ": cannot be written");
+  WritePageFolder(o.assets_dir, out.string(), data,
+                  "The live view's scene (skate view --live); the frames come on /events.");
 }
 
 }  // namespace

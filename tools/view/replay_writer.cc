@@ -39,15 +39,35 @@ std::string DefaultAssetsDir(const std::string& exe_dir) {
   return (fs::path(exe_dir) / ".." / "share" / "skate" / "web").lexically_normal().string();
 }
 
-std::string WriteReplay(const ReplayOptions& o) {
+void CheckPageAssets(const std::string& assets_dir) {
   for (const char* asset : kAssets) {
-    if (!fs::exists(fs::path(o.assets_dir) / asset)) {
+    if (!fs::exists(fs::path(assets_dir) / asset)) {
       throw std::runtime_error(
-          (fs::path(o.assets_dir) / asset).string() +
+          (fs::path(assets_dir) / asset).string() +
           ": the replay page is not built (the build bundles web/ with esbuild from "
           "web/node_modules: run scripts/install-deps.sh, then build)");
     }
   }
+}
+
+std::string WritePageFolder(const std::string& assets_dir, const std::string& out_dir,
+                            const ev::Json& data, const std::string& comment) {
+  const fs::path out(out_dir);
+  fs::create_directories(out);
+  for (const char* asset : kAssets) {
+    fs::copy_file(fs::path(assets_dir) / asset, out / asset, fs::copy_options::overwrite_existing);
+  }
+  const fs::path data_file = out / "data.js";
+  std::ofstream stream(data_file, std::ios::binary | std::ios::trunc);
+  stream << "// " << comment << "\n"
+         << "window.SKATE_DATA = " << data.dump() << ";\n";
+  stream.close();
+  if (!stream) throw std::runtime_error(data_file.string() + ": cannot be written");
+  return (out / "index.html").string();
+}
+
+std::string WriteReplay(const ReplayOptions& o) {
+  CheckPageAssets(o.assets_dir);
   const std::string provenance_file = (fs::path(o.report_dir) / ev::Provenance::kFile).string();
   const ev::Provenance provenance = ev::ReadProvenance(provenance_file);
   const ev::RunSummary summary =
@@ -87,18 +107,8 @@ std::string WriteReplay(const ReplayOptions& o) {
   for (auto it = frames.begin(); it != frames.end(); ++it) data[it.key()] = it.value();
 
   const fs::path out = o.out_dir.empty() ? fs::path(o.report_dir) / "view" : fs::path(o.out_dir);
-  fs::create_directories(out);
-  for (const char* asset : kAssets) {
-    fs::copy_file(fs::path(o.assets_dir) / asset, out / asset,
-                  fs::copy_options::overwrite_existing);
-  }
-  const fs::path data_file = out / "data.js";
-  std::ofstream stream(data_file, std::ios::binary | std::ios::trunc);
-  stream << "// The replay's data (skate view): the scene and the frames of one run.\n"
-         << "window.SKATE_DATA = " << data.dump() << ";\n";
-  stream.close();
-  if (!stream) throw std::runtime_error(data_file.string() + ": cannot be written");
-  return (out / "index.html").string();
+  return WritePageFolder(o.assets_dir, out.string(), data,
+                         "The replay's data (skate view): the scene and the frames of one run.");
 }
 
 }  // namespace skate::view

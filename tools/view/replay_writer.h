@@ -5,6 +5,8 @@
 
 #include <string>
 
+#include "skate/evaluation/json_file.h"
+
 namespace skate::view {
 
 struct ReplayOptions {
@@ -16,6 +18,15 @@ struct ReplayOptions {
 
 // <exe_dir>/../share/skate/web: where the build tree and an install put the bundled page.
 std::string DefaultAssetsDir(const std::string& exe_dir);
+
+// Throws std::runtime_error naming the first asset of the built page missing from assets_dir.
+void CheckPageAssets(const std::string& assets_dir);
+
+// A page folder (the replay's, the live view's): the page's assets copied into `out_dir` and
+// data.js setting window.SKATE_DATA to `data`, under a one-line `comment`. Returns the path of
+// its index.html; throws std::runtime_error when a file cannot be written.
+std::string WritePageFolder(const std::string& assets_dir, const std::string& out_dir,
+                            const evaluation::Json& data, const std::string& comment);
 
 // Writes the replay folder and returns the path of its index.html. Throws std::runtime_error
 // (or ConfigError) naming the file that is missing or malformed.

@@ -1,7 +1,10 @@
 #include "run_index.h"
 
+#include <filesystem>
 #include <fstream>
 #include <stdexcept>
+
+#include "replay_writer.h"
 
 namespace skate::view {
 namespace {
@@ -30,6 +33,19 @@ std::string Escape(const std::string& s) {
 }
 
 }  // namespace
+
+void LinkReplay(const std::string& report_dir, const std::string& assets_dir,
+                const std::string& index_dir, IndexRun* entry) {
+  namespace fs = std::filesystem;
+  try {
+    ReplayOptions replay;
+    replay.report_dir = report_dir;
+    replay.assets_dir = assets_dir;
+    entry->replay = fs::relative(WriteReplay(replay), fs::absolute(index_dir)).string();
+  } catch (const std::exception& e) {
+    entry->replay_error = e.what();
+  }
+}
 
 void WriteRunIndex(const std::string& path, const RunIndex& index) {
   std::ofstream html(path, std::ios::trunc);

@@ -24,6 +24,12 @@ struct RunIndex {
   std::vector<std::string> figures;  // image paths relative to the index
 };
 
+// Writes the replay of the run in `report_dir` (into its view/ folder, from the page in
+// `assets_dir`) and links it from an index in `index_dir`: sets entry->replay (relative), or
+// entry->replay_error to why it could not be written.
+void LinkReplay(const std::string& report_dir, const std::string& assets_dir,
+                const std::string& index_dir, IndexRun* entry);
+
 // Throws std::runtime_error naming the file when it cannot be written.
 void WriteRunIndex(const std::string& path, const RunIndex& index);
 

@@ -17,8 +17,8 @@
 
 'use strict';
 const puppeteer = require('puppeteer-core');
-const {launchBrowser, openPage, pointOnTorso, runTest, torsoPixelsAt, torsoShapesCentre} =
-    require('./page_checks.js');
+const {finishPage, launchBrowser, openPage, pointOnTorso, runTest, torsoPixelsAt,
+       torsoShapesCentre} = require('./page_checks.js');
 
 const kTolerancePx = 5;
 const kTimeoutMs = 60000;
@@ -128,11 +128,7 @@ async function main() {
     } else {
       check(live.maxForce === 0, `no contact force without the ground truth (${live.maxForce} N)`);
     }
-    check(errors.length === 0, `no console error${errors.length ? ': ' + errors.join(' | ') : ''}`);
-    if (args.screenshot) {
-      await page.screenshot({path: args.screenshot, fullPage: true});
-      console.log(`screenshot ${args.screenshot}`);
-    }
+    await finishPage(page, errors, check, args.screenshot);
   } finally {
     await browser.close();
   }

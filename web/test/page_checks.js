@@ -107,6 +107,15 @@ async function openPage(browser, url, timeoutMs) {
   return {page, errors, ready};
 }
 
+// The last checks of a page: no console error, then the screenshot kept when asked for.
+async function finishPage(page, errors, check, screenshot) {
+  check(errors.length === 0, `no console error${errors.length ? ': ' + errors.join(' | ') : ''}`);
+  if (screenshot) {
+    await page.screenshot({path: screenshot, fullPage: true});
+    console.log(`screenshot ${screenshot}`);
+  }
+}
+
 // Runs a test's main() (resolving to its list of failures) under a watchdog: exit 0 when none
 // failed, 1 otherwise or on an exception or when it outlives `seconds`.
 function runTest(main, seconds) {
@@ -125,5 +134,5 @@ function runTest(main, seconds) {
   });
 }
 
-module.exports = {colourPixels, launchBrowser, openPage, pointOnTorso, runTest, torsoPixelsAt,
+module.exports = {colourPixels, finishPage, launchBrowser, openPage, pointOnTorso, runTest, torsoPixelsAt,
                   torsoShapesCentre};

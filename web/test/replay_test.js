@@ -19,9 +19,8 @@
 const fs = require('fs');
 const path = require('path');
 const puppeteer = require('puppeteer-core');
-const {colourPixels, launchBrowser, openPage, pointOnTorso, runTest, torsoPixelsAt,
-       torsoShapesCentre} =
-    require('./page_checks.js');
+const {colourPixels, finishPage, launchBrowser, openPage, pointOnTorso, runTest, torsoPixelsAt,
+       torsoShapesCentre} = require('./page_checks.js');
 
 const kTolerancePx = 5;
 const kTimeoutMs = 60000;
@@ -190,11 +189,7 @@ async function main() {
           `${args.meshes}`);
     check(facts.skipped.length === 0,
           `no URDF geometry skipped${facts.skipped.length ? ': ' + facts.skipped.join('; ') : ''}`);
-    check(errors.length === 0, `no console error${errors.length ? ': ' + errors.join(' | ') : ''}`);
-    if (args.screenshot) {
-      await page.screenshot({path: args.screenshot, fullPage: true});
-      console.log(`screenshot ${args.screenshot}`);
-    }
+    await finishPage(page, errors, check, args.screenshot);
   } finally {
     await browser.close();
   }

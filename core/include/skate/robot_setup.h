@@ -38,7 +38,8 @@ SKATE_API std::vector<FrameMass> PayloadMasses(const PayloadSpec& payload);
 
 // Every mass the robot model carries beyond the URDF's: the skates and the declared payload.
 SKATE_API std::vector<FrameMass> ModelMasses(const SkateGeometry& geometry,
-                                             const RobotConfig& config);
+                                             const std::vector<LegConfig>& legs,
+                                             const PayloadSpec& payload);
 
 // Each leg's contact point p_BWi_B in the nominal stance, base level over flat ground (the
 // planners' reference footprint; the nominal torso height is minus the lowest z).

@@ -92,7 +92,7 @@ struct PayloadSpec {
   double mass{0.0};                                 // kg, > 0 when declared; 0: none
   Eigen::Vector3d p_BP_B{Eigen::Vector3d::Zero()};  // m, its centre of mass in B (xyz)
   double size{0.2};                                 // m, the cube's edge: its inertia
-  int line{0};  // of <payload>, 0 when absent
+  int line{0};                                      // of <payload>, 0 when absent
 };
 
 struct LegConfig {
@@ -129,10 +129,10 @@ struct RobotConfig {
   SensorSpec sensors;      // <sensors>: ANYmal-class defaults
   ActuatorSpec actuators;  // <actuators>
   // Appended (the plugin ABI's layout of the fields above is unchanged):
-  TeleopSpec teleop;                  // <teleop>
-  Ros2Spec ros2;                      // <ros2>
-  bool dds_insecure{false};           // <dds insecure="true">: a "lan" profile without DDS-Security
-  PayloadSpec payload;  // <payload>; mass 0 when absent
+  TeleopSpec teleop;         // <teleop>
+  Ros2Spec ros2;             // <ros2>
+  bool dds_insecure{false};  // <dds insecure="true">: a "lan" profile without DDS-Security
+  PayloadSpec payload;       // <payload>; mass 0 when absent
 
   int physics_steps_per_control() const;
 };
