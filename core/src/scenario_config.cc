@@ -109,9 +109,22 @@ ScenarioConfig LoadScenario(const std::string& path) {
       c.command.v_lateral = xml::OptionalDouble(file, *at, "lateral", 0.0, -5.0, 5.0);
       c.command.yaw_rate = xml::OptionalDouble(file, *at, "yaw_rate", 0.0, -5.0, 5.0);
       const std::string mode = xml::RequiredString(file, *at, "mode");
-      if (!ParseSkateMode(mode, &c.command.mode)) {
+      if (mode == "stop") {
+        // A stop: to standing from whatever the robot does, through the planner's own way of
+        // stopping (the skating planner brakes on its claws while rolling). It is the stand
+        // command with no motion, so a velocity beside it would be a contradiction.
+        for (const char* v : {"forward", "lateral", "yaw_rate"}) {
+          if (at->Attribute(v) != nullptr) {
+            xml::Fail(file, *at,
+                      std::string("attribute '") + v +
+                          "': mode 'stop' comes to rest and takes no velocity; use mode "
+                          "'stand' with yaw_rate to turn in place");
+          }
+        }
+        c.command.mode = SkateMode::kStand;
+      } else if (!ParseSkateMode(mode, &c.command.mode)) {
         xml::Fail(file, *at,
-                  "attribute 'mode': expected stand, skate_forward, skate_backward or "
+                  "attribute 'mode': expected stand, stop, skate_forward, skate_backward or "
                   "walk, got '" +
                       mode + "'");
       }

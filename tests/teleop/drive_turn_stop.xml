@@ -12,6 +12,6 @@
     <at t="1" forward="0.35" mode="skate_forward"/>
     <at t="8" forward="0.35" yaw_rate="0.1" mode="skate_forward"/>
     <at t="11" forward="0.35" mode="skate_forward"/>
-    <at t="14" forward="0" mode="stand"/>
+    <at t="14" mode="stop"/>
   </commands>
 </skate_scenario>

@@ -71,5 +71,45 @@ TEST(ScenarioCriteria, CommandsApplyByStepNumber) {
   EXPECT_DOUBLE_EQ(s.CommandAt(4000, 400).v_forward, 0.35);
 }
 
+// Writes a scenario with the given command script next to the build's temporary files.
+std::string WriteScenario(const std::string& name, const std::string& commands) {
+  const fs::path path = fs::temp_directory_path() / ("skate_scenario_" + name + ".xml");
+  std::ofstream out(path);
+  out << "<?xml version=\"1.0\"?>\n<skate_scenario name=\"" << name << "\" format=\"1\">\n"
+      << "  <robot config=\"" << kConfigs << "/robots/anymal_b_wheels.xml\"/>\n"
+      << "  <world file=\"" << kConfigs << "/worlds/flat.xml\"/>\n"
+      << "  <run duration=\"3\"/>\n  <commands>\n"
+      << commands << "  </commands>\n</skate_scenario>\n";
+  return path.string();
+}
+
+TEST(ScenarioCriteria, StopComesToRestWithNoMotion) {
+  const ScenarioConfig s = LoadScenario(
+      WriteScenario("stop",
+                    "    <at t=\"0\" forward=\"0.5\" yaw_rate=\"0.1\" mode=\"skate_forward\"/>\n"
+                    "    <at t=\"1\" mode=\"stop\"/>\n"));
+  EXPECT_EQ(s.CommandAt(399, 400).mode, SkateMode::kSkateForward);
+  const OperatorCommand stop = s.CommandAt(400, 400);
+  EXPECT_EQ(stop.mode, SkateMode::kStand);
+  EXPECT_EQ(stop.v_forward, 0.0);
+  EXPECT_EQ(stop.v_lateral, 0.0);
+  EXPECT_EQ(stop.yaw_rate, 0.0);
+}
+
+TEST(ScenarioCriteria, StopWithAVelocityNamesItsLine) {
+  const std::string path = WriteScenario("bad_stop",
+                                         "    <at t=\"0\" mode=\"stand\"/>\n"
+                                         "    <at t=\"1\" forward=\"0.2\" mode=\"stop\"/>\n");
+  try {
+    LoadScenario(path);
+    FAIL() << "a stop with a velocity was accepted";
+  } catch (const std::exception& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find(path + ":8"), std::string::npos) << what;
+    EXPECT_NE(what.find("'forward'"), std::string::npos) << what;
+    EXPECT_NE(what.find("takes no velocity"), std::string::npos) << what;
+  }
+}
+
 }  // namespace
 }  // namespace skate
