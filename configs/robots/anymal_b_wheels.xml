@@ -49,12 +49,19 @@
          forward gain left it at 0.29-0.30 m/s for 0.35 commanded (seeds 1-2); 0.6 reaches
          0.32 (the push then meets push_length_max). -->
     <param name="backward_speed_gain" value="0.6"/>
-    <!-- The stepping turn (standing with a yaw rate): 0.3 rad per cycle of rotate + four
-         shift-and-step pairs, ≈ 3.8 s. -->
-    <param name="turn_step_angle" value="0.3"/>
+    <!-- The stepping turn (standing with a yaw rate): 1.1 rad per cycle of rotate + four
+         shift-and-step pairs. Each step sets its skate down half a cycle ahead (turned
+         +0.55 rad about the torso), so the rotation swings it through its nominal place to
+         0.55 rad behind: 90° in one pass of steps, 0.65-0.73 m of torso path (the diagonal
+         turn of 0.3 rad a cycle took 3.5 m; 0.6 rad a cycle, the most it can reach from
+         nominal, 0.82-1.15 m). The torso shifts half the way to each support triangle's
+         centroid, over 0.6 s (0.4 of the way left it within 1.0-1.4 cm of an edge). -->
+    <param name="turn_step_angle" value="1.1"/>
+    <param name="turn_step_lead" value="0.5"/>
+    <param name="turn_shift_fraction" value="0.5"/>
     <param name="turn_rotate_duration" value="0.6"/>
-    <param name="turn_shift_duration" value="0.35"/>
-    <param name="turn_step_duration" value="0.35"/>
+    <param name="turn_shift_duration" value="0.6"/>
+    <param name="turn_step_duration" value="0.6"/>
   </planner>
   <controller class="skate::VmcController">
     <!-- More vertical and roll/pitch damping than the defaults: the torso's bounce during the

@@ -43,3 +43,8 @@ skate_add_test(claw_brake_test LABEL unit
   SOURCES claw_brake_test.cc ../support/allocation_counter.cc LIBS skate::sim_physics)
 add_dependencies(claw_brake_test skate_skates skate_estimators skate_planners skate_controllers
                  skate_ekf skate_skating_planner skate_vmc)
+# The stepping turn's reach, as the robot config sets it (refused beyond the legs' reach).
+skate_add_test(step_turn_config_test LABEL unit SOURCES step_turn_config_test.cc
+  LIBS skate::sim_physics)
+add_dependencies(step_turn_config_test skate_skates skate_estimators skate_planners
+                 skate_controllers skate_ekf skate_skating_planner skate_vmc)

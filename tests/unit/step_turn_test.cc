@@ -43,7 +43,7 @@ TEST(StepTurn, OneCycleTurnsStepsEachLegOnceAndReturnsToNominal) {
   for (int k = 0; k < 100000 && turn.active(); ++k) {
     t += dt;
     double w = 0.0;
-    yaw += turn.Advance(t, &w);
+    yaw += turn.Advance(t, rate, &w);
     const int leg = turn.stepping_leg();
     if (leg >= 0 && leg != last_leg) {
       ASSERT_LT(sequence, 4);
@@ -95,7 +95,7 @@ TEST(StepTurn, DuringTheRotationTheSkatesTurnBackInTheTorsoFrame) {
   turn.Configure(StepTurnTiming{}, nominal, order);
   turn.Start(0.0, -0.3);  // clockwise
   double yaw = 0.0, w = 0.0;
-  for (double t = 0.0025; t < 0.4; t += 0.0025) yaw += turn.Advance(t, &w);
+  for (double t = 0.0025; t < 0.4; t += 0.0025) yaw += turn.Advance(t, -0.3, &w);
   ASSERT_EQ(turn.segment(), StepTurn::Segment::kRotate);
   EXPECT_LT(yaw, 0.0);
   for (int i = 0; i < 4; ++i) {
@@ -108,6 +108,92 @@ TEST(StepTurn, DuringTheRotationTheSkatesTurnBackInTheTorsoFrame) {
     // Its velocity in B is -ω × p.
     EXPECT_NEAR(v.x(), w * p.y(), 1e-12);
     EXPECT_NEAR(v.y(), -w * p.x(), 1e-12);
+  }
+}
+
+// The largest angle about B between a skate's place and its nominal one, over the legs.
+double LargestOffset(const StepTurn& turn, const Eigen::Vector3d nominal[4], double w) {
+  double largest = 0.0;
+  for (int i = 0; i < 4; ++i) {
+    Eigen::Vector3d p, v;
+    turn.Foot(i, w, &p, &v);
+    const Eigen::Vector2d q = p.head<2>() + turn.delta();  // about B's centred place
+    const double a = std::atan2(q.y(), q.x()) - std::atan2(nominal[i].y(), nominal[i].x());
+    largest = std::max(largest, std::abs(std::remainder(a, 2.0 * M_PI)));
+  }
+  return largest;
+}
+
+TEST(StepTurn, ALeadTurnsAWholeCycleWithTheSkatesHalfAsFarFromNominal) {
+  const Eigen::Vector3d nominal[4] = {
+      {0.46, 0.26, -0.5}, {0.46, -0.26, -0.5}, {-0.46, 0.26, -0.5}, {-0.46, -0.26, -0.5}};
+  const int order[4] = {0, 3, 1, 2};
+  StepTurnTiming timing;
+  timing.max_angle = 1.1;
+  timing.lead = 0.5;
+  StepTurn turn;
+  turn.Configure(timing, nominal, order);
+  const double dt = 0.0025, rate = 0.3;
+  turn.Start(0.0, rate);
+  // Asked to turn for two rotations, then no longer: the first rotation turns (1 - lead) of
+  // the angle from the nominal stance, the second the whole angle from the skates' lead, then
+  // the skates step back to nominal with no rotation.
+  double yaw = 0.0, largest = 0.0, t = 0.0;
+  double rotation_yaw[3] = {0.0, 0.0, 0.0};
+  int rotations = 0, steps = 0, last_leg = -1;
+  bool rotating = true;
+  for (int k = 0; k < 100000 && turn.active(); ++k) {
+    t += dt;
+    double w = 0.0;
+    const double requested = rotations < 2 ? rate : 0.0;
+    const double dpsi = turn.Advance(t, requested, &w);
+    yaw += dpsi;
+    const bool now_rotating = turn.segment() == StepTurn::Segment::kRotate;
+    if (rotating && !now_rotating) rotation_yaw[rotations++] = yaw;
+    if (!rotating && now_rotating) {
+      ASSERT_LT(rotations, 2) << "no rotation once not asked";
+    }
+    rotating = now_rotating;
+    const int leg = turn.stepping_leg();
+    if (leg >= 0 && leg != last_leg) ++steps;
+    last_leg = leg;
+    largest = std::max(largest, LargestOffset(turn, nominal, w));
+  }
+  EXPECT_FALSE(turn.active());
+  ASSERT_EQ(rotations, 2);
+  EXPECT_NEAR(rotation_yaw[0], 0.55, 1e-9);
+  EXPECT_NEAR(rotation_yaw[1], 0.55 + 1.1, 1e-9);
+  EXPECT_NEAR(yaw, 1.65, 1e-9) << "the return pass turns nothing";
+  EXPECT_EQ(steps, 12) << "a pass ahead after each rotation, then one back to nominal";
+  EXPECT_LT(largest, 0.55 + 1e-6) << "never further than half the angle from nominal";
+  EXPECT_GT(largest, 0.55 - 1e-3);
+  for (int i = 0; i < 4; ++i) {
+    Eigen::Vector3d p, v;
+    turn.Foot(i, 0.0, &p, &v);
+    EXPECT_LT((p - nominal[i]).norm(), 1e-9) << "leg " << i << " back at nominal";
+  }
+  EXPECT_LT(turn.delta().norm(), 1e-12);
+}
+
+TEST(StepTurn, TurningRightStepsInTheMirroredOrder) {
+  const Eigen::Vector3d nominal[4] = {
+      {0.46, 0.26, -0.5}, {0.46, -0.26, -0.5}, {-0.46, 0.26, -0.5}, {-0.46, -0.26, -0.5}};
+  const int order[4] = {0, 3, 1, 2};     // LF RH RF LH
+  const int mirrored[4] = {1, 2, 0, 3};  // RF LH LF RH
+  StepTurn turn;
+  turn.Configure(StepTurnTiming{}, nominal, order, mirrored);
+  for (const double rate : {0.3, -0.3}) {
+    turn.Start(0.0, rate);
+    int seen[4] = {-1, -1, -1, -1}, n = 0, last = -1;
+    double w = 0.0;
+    for (int k = 1; k < 100000 && turn.active(); ++k) {
+      turn.Advance(k * 0.0025, rate, &w);
+      const int leg = turn.stepping_leg();
+      if (leg >= 0 && leg != last && n < 4) seen[n++] = leg;
+      last = leg;
+    }
+    ASSERT_EQ(n, 4);
+    for (int i = 0; i < 4; ++i) EXPECT_EQ(seen[i], rate > 0 ? order[i] : mirrored[i]) << rate;
   }
 }
 

@@ -143,15 +143,34 @@ class SkatingPlanner final : public MotionPlanner {
     hind_x_ = 0.5 * (nominal_p_BWi_[hind_[0]].x() + nominal_p_BWi_[hind_[1]].x());
 
     StepTurnTiming turn;
-    turn.max_angle = p.GetDouble("turn_step_angle", turn.max_angle, 0.02, 0.6, "rad");
+    turn.max_angle =
+        p.GetDouble("turn_step_angle", turn.max_angle, 0.02, 2.0 * kMaxTurnReach, "rad");
     turn.rotate = p.GetDouble("turn_rotate_duration", turn.rotate, 0.1, 10.0, "s");
     turn.shift = p.GetDouble("turn_shift_duration", turn.shift, 0.1, 10.0, "s");
     turn.step = p.GetDouble("turn_step_duration", turn.step, 0.1, 10.0, "s");
     turn.height = p.GetDouble("turn_step_height", turn.height, 0.0, 0.3, "m");
     turn.shift_fraction = p.GetDouble("turn_shift_fraction", turn.shift_fraction, 0.0, 1.0);
-    // Diagonal order, as a static walk: each step leaves a triangle the next shift can reach.
+    turn.lead = p.GetDouble("turn_step_lead", turn.lead, 0.0, 1.0);
+    // A skate is carried at most this far about the torso from its nominal place: in a cycle
+    // it swings from lead·angle ahead to (1 - lead)·angle behind.
+    const double reach = std::max(turn.lead, 1.0 - turn.lead) * turn.max_angle;
+    if (reach > kMaxTurnReach + 1e-12) {
+      char what[256];
+      std::snprintf(what, sizeof(what),
+                    "%.3f rad with turn_step_lead %.3f carries the skates %.3f rad about the "
+                    "torso from their nominal places, more than %.1f rad: a smaller angle, or a "
+                    "lead nearer 0.5",
+                    turn.max_angle, turn.lead, reach, kMaxTurnReach);
+      p.Fail("turn_step_angle", what);
+    }
+    // Diagonal order, as a static walk: each step leaves a triangle the next shift can reach
+    // (around the stance, LF RF RH LH, the torso swayed further: 1.42-1.90 m to 90° against
+    // 0.82-1.15 m at 0.6 rad a cycle, and fell in 5 of 18 runs).
+    // Turning right, its mirror image (LF for RF, LH for RH): a right turn with a lead in the
+    // left turn's order fell in 18 of 18 runs.
     const int step_order[4] = {front_[0], hind_[1], front_[1], hind_[0]};
-    step_turn_.Configure(turn, nominal_p_BWi_, step_order);
+    const int mirrored_order[4] = {front_[1], hind_[0], front_[0], hind_[1]};
+    step_turn_.Configure(turn, nominal_p_BWi_, step_order, mirrored_order);
   }
 
   void Activate() override { initialized_ = false; }
@@ -194,7 +213,7 @@ class SkatingPlanner final : public MotionPlanner {
     }
     double turn_rate = skating ? yaw_rate : 0.0;
     if (step_turn_.active()) {
-      heading_ += step_turn_.Advance(t, &turn_rate);
+      heading_ += step_turn_.Advance(t, turn_requested ? yaw_rate : 0.0, &turn_rate);
     } else {
       heading_ += turn_rate * dt_;
     }
@@ -587,6 +606,10 @@ class SkatingPlanner final : public MotionPlanner {
   }
 
   static constexpr double kMinStepTurnRate = 1e-3;  // rad/s
+  // rad: how far a stepping turn may carry a skate about the torso from its nominal place (the
+  // planner's bound on a cycle's angle before the lead; wheels_step_turn swings 0.55 either
+  // side).
+  static constexpr double kMaxTurnReach = 0.6;
   // m: a claw this close to the ground its rolling part stands on is down when the stroke
   // starts (the estimator's claw_contact_height is 0.2 mm; the stroke presses it on from here).
   // In a turn's posture a claw 2.2-5.3 mm up never bit, and the robot pivoted on the other.

@@ -11,6 +11,14 @@
 //            along y the torso moves sideways), [step] the leg lifts and is set down at its
 //            nominal place (still shifted);
 //   [centre] the torso back over the middle.
+// With a lead (0 < `lead` ≤ 1), a turn that goes on sets each skate down ahead of its nominal
+// place, turned by +lead·angle about B (against the coming rotation), and the next rotation
+// swings it through its nominal place to -(1 - lead)·angle: a cycle then turns `angle` with
+// every skate at most max(lead, 1 - lead)·angle from nominal, so a turn takes fewer cycles for
+// the same reach (lead 0.5: twice the angle). The first rotation of a turn starts from the
+// nominal stance, so it turns (1 - lead)·angle; when the turn is no longer asked for, the
+// skates step back to their nominal places (a pass of shifts and steps with no rotation)
+// before the turn ends. Without a lead every cycle ends at the nominal stance.
 // All quantities are in the torso's yaw frame: positions of the skate contacts relative to B
 // (p_BWi, ≈ C on flat ground), the shift δ of the torso over its skates, the yaw offset Δψ.
 // Real-time safe: fixed-size state, no allocation.
@@ -32,49 +40,51 @@ struct StepTurnTiming {
   double step{0.45};           // s
   double height{0.06};         // m, skate lift in a step
   double shift_fraction{0.5};  // of the way to the centroid of the support triangle
+  double lead{0.0};            // of max_angle: a step's lead against the rotation to come
 };
 
 class StepTurn {
  public:
   enum class Segment { kIdle, kRotate, kShift, kStep, kCentre };
 
+  // step_order: the legs in the order they step turning left (counter-clockwise);
+  // mirrored_order: turning right, the same order mirrored left for right (the turn is then
+  // the left turn's mirror image); nullptr: the same order both ways.
   void Configure(const StepTurnTiming& timing, const Eigen::Vector3d* nominal_p_BWi,
-                 const int step_order[4]) {
+                 const int step_order[4], const int* mirrored_order = nullptr) {
     timing_ = timing;
     for (int i = 0; i < 4; ++i) {
       nominal_[i] = nominal_p_BWi[i];
-      order_[i] = step_order[i];
+      orders_[0][i] = step_order[i];
+      orders_[1][i] = mirrored_order != nullptr ? mirrored_order[i] : step_order[i];
     }
   }
 
   void Reset() {
     segment_ = Segment::kIdle;
     psi_ = 0.0;
+    phi_ = 0.0;
     delta_.setZero();
     delta_v_.setZero();
   }
   bool active() const { return segment_ != Segment::kIdle; }
   Segment segment() const { return segment_; }
   // The leg being stepped, or -1.
-  int stepping_leg() const { return segment_ == Segment::kStep ? order_[step_index_] : -1; }
+  int stepping_leg() const { return segment_ == Segment::kStep ? orders_[side_][step_index_] : -1; }
   double progress() const { return std::clamp(ts_ / duration_, 0.0, 1.0); }
 
-  // Starts a cycle at time t turning at `yaw_rate` (rad/s, sign = direction).
+  // Starts a turn at time t turning at `yaw_rate` (rad/s, sign = direction).
   void Start(double t, double yaw_rate) {
-    const double angle = std::copysign(timing_.max_angle, yaw_rate);
-    const double duration =
-        std::max(timing_.rotate, timing_.max_angle / std::max(std::abs(yaw_rate), 1e-3));
-    rotation_ = QuinticSegment({0.0, 0.0, 0.0}, {angle, 0.0, 0.0}, duration);
+    phi_ = 0.0;
     for (int i = 0; i < 4; ++i) feet_[i] = nominal_[i];
-    shift_ = QuinticSegment({0.0, 0.0, 0.0}, {0.0, 0.0, 0.0}, 1.0);
-    shift_y_ = shift_;
-    delta_.setZero();
-    Begin(Segment::kRotate, t, duration);
+    BeginRotation(t, yaw_rate);
   }
 
-  // Advances to time t. Returns the yaw increment of this tick (rad) so the planner's heading
-  // follows the rotation, and sets the yaw rate.
-  double Advance(double t, double* yaw_rate) {
+  // Advances to time t; `requested_rate` (rad/s): the turn asked for now, 0 when none (with a
+  // lead it decides whether the skates step ahead for another cycle or back to nominal).
+  // Returns the yaw increment of this tick (rad) so the planner's heading follows the
+  // rotation, and sets the yaw rate.
+  double Advance(double t, double requested_rate, double* yaw_rate) {
     *yaw_rate = 0.0;
     if (segment_ == Segment::kIdle) return 0.0;
     ts_ = t - start_;
@@ -84,7 +94,7 @@ class StepTurn {
       dpsi = r.x - psi_;
       psi_ = r.x;
       *yaw_rate = r.v;
-      const Eigen::Matrix2d R = Eigen::Rotation2Dd(-psi_).toRotationMatrix();
+      const Eigen::Matrix2d R = Eigen::Rotation2Dd(phi_ - psi_).toRotationMatrix();
       for (int i = 0; i < 4; ++i) feet_[i].head<2>() = R * nominal_[i].head<2>();
     }
     if (segment_ == Segment::kShift || segment_ == Segment::kCentre) {
@@ -98,19 +108,24 @@ class StepTurn {
 
     // The segment ended: the next one.
     switch (segment_) {
-      case Segment::kRotate:
+      case Segment::kRotate: {
+        phi_ -= psi_;
         psi_ = 0.0;
+        // Going on in the same direction: step ahead for the next cycle; else to nominal.
+        const bool go_on = timing_.lead > 0.0 && requested_rate * direction_ > kMinRate;
+        SetStepTargets(go_on ? direction_ * timing_.lead * timing_.max_angle : 0.0);
         step_index_ = 0;
         BeginShift(t);
         break;
+      }
       case Segment::kShift: {
-        const int leg = order_[step_index_];
+        const int leg = orders_[side_][step_index_];
         step_from_ = feet_[leg];
         Begin(Segment::kStep, t, timing_.step);
         break;
       }
       case Segment::kStep:
-        feet_[order_[step_index_]] = nominal_[order_[step_index_]];
+        feet_[orders_[side_][step_index_]] = target_[orders_[side_][step_index_]];
         if (++step_index_ < 4) {
           BeginShift(t);
         } else {
@@ -120,9 +135,19 @@ class StepTurn {
         }
         break;
       case Segment::kCentre:
-        segment_ = Segment::kIdle;
         delta_.setZero();
         delta_v_.setZero();
+        phi_ = target_phi_;
+        if (phi_ == 0.0) {
+          segment_ = Segment::kIdle;
+        } else if (requested_rate * direction_ > kMinRate) {
+          BeginRotation(t, requested_rate);  // the skates ahead: the next cycle
+        } else {
+          // No longer asked to turn with the skates ahead: back to nominal, no rotation.
+          SetStepTargets(0.0);
+          step_index_ = 0;
+          BeginShift(t);
+        }
         break;
       case Segment::kIdle:
         break;
@@ -147,7 +172,7 @@ class StepTurn {
     if (stepping_leg() == i) {
       const double T = timing_.step, half = 0.5 * T;
       const QuinticSegment3 xy(step_from_, Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero(),
-                               nominal_[i], Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero(), T);
+                               target_[i], Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero(), T);
       Eigen::Vector3d a;
       xy.Evaluate(ts_, p, v, &a);
       const SplinePoint z =
@@ -171,9 +196,35 @@ class StepTurn {
     duration_ = duration;
   }
 
+  // A rotation from the skates' yaw offset now (phi_) to -(1 - lead)·max_angle (to -max_angle
+  // without a lead), at the rate asked for, no faster than `rotate` allows.
+  void BeginRotation(double t, double yaw_rate) {
+    direction_ = yaw_rate < 0.0 ? -1.0 : 1.0;
+    side_ = direction_ < 0.0 ? 1 : 0;
+    const double end = -direction_ * (1.0 - timing_.lead) * timing_.max_angle;
+    const double angle = phi_ - end;
+    const double duration =
+        std::max(timing_.rotate, std::abs(angle) / std::max(std::abs(yaw_rate), 1e-3));
+    rotation_ = QuinticSegment({0.0, 0.0, 0.0}, {angle, 0.0, 0.0}, duration);
+    shift_ = QuinticSegment({0.0, 0.0, 0.0}, {0.0, 0.0, 0.0}, 1.0);
+    shift_y_ = shift_;
+    delta_.setZero();
+    Begin(Segment::kRotate, t, duration);
+  }
+
+  // Where the coming steps set the skates down: their nominal places turned by phi about B.
+  void SetStepTargets(double phi) {
+    target_phi_ = phi;
+    const Eigen::Matrix2d R = Eigen::Rotation2Dd(phi).toRotationMatrix();
+    for (int i = 0; i < 4; ++i) {
+      target_[i] = nominal_[i];
+      target_[i].head<2>() = R * nominal_[i].head<2>();
+    }
+  }
+
   // Over the support triangle of the legs other than the next to step.
   void BeginShift(double t) {
-    const int leg = order_[step_index_];
+    const int leg = orders_[side_][step_index_];
     Eigen::Vector2d centroid = Eigen::Vector2d::Zero(), all = Eigen::Vector2d::Zero();
     for (int i = 0; i < 4; ++i) {
       all += feet_[i].head<2>() / 4.0;
@@ -185,15 +236,22 @@ class StepTurn {
     Begin(Segment::kShift, t, timing_.shift);
   }
 
+  static constexpr double kMinRate = 1e-3;  // rad/s: asked to turn above it
+
   StepTurnTiming timing_;
   Eigen::Vector3d nominal_[4];
+  Eigen::Vector3d target_[4];  // where the steps of this pass set the skates down
   Eigen::Vector3d feet_[4];
   Eigen::Vector3d step_from_{Eigen::Vector3d::Zero()};
-  int order_[4] = {0, 3, 1, 2};
+  int orders_[2][4] = {{0, 3, 1, 2}, {0, 3, 1, 2}};  // turning left, right
+  int side_{0};                                      // this turn's: 0 left, 1 right
   Segment segment_{Segment::kIdle};
   int step_index_{0};
   double start_{0.0}, ts_{0.0}, duration_{1.0};
-  double psi_{0.0};
+  double psi_{0.0};         // rad, the rotation's progress in this cycle
+  double phi_{0.0};         // rad, the skates' yaw offset about B when the rotation began
+  double target_phi_{0.0};  // rad, the skates' offset once this pass's steps are done
+  double direction_{1.0};   // the turn's sign
   QuinticSegment rotation_, shift_, shift_y_;
   Eigen::Vector2d delta_{Eigen::Vector2d::Zero()}, delta_v_{Eigen::Vector2d::Zero()};
 };
