@@ -140,6 +140,14 @@ std::vector<std::string> LegsOf(const std::string& derived) {
 }
 
 // gnuplot's 1-based column of a derived.csv field (`leg` for a per-leg one).
+// x with `digits` decimals, or "n/a" when it was not measured (NaN).
+std::string Fixed(double x, int digits) {
+  if (std::isnan(x)) return "n/a";
+  char text[32];
+  std::snprintf(text, sizeof text, "%.*f", digits, x);
+  return text;
+}
+
 int Col(const evaluation::logs::Field& field, const std::vector<std::string>& legs,
         const std::string& leg = "") {
   return evaluation::logs::ColumnNumber(evaluation::logs::derived::kLog, field, leg, {}, legs);
@@ -449,6 +457,61 @@ std::vector<std::string> WriteRegressReport(const RegressOptions& o,
       << "plot '" << derived << "' every ::1 using 1:" << yaw_col
       << " with lines lw 2 title 'desired', '" << derived << "' every ::1 using 1:" << yaw_col + 1
       << " with lines title 'measured'\n";
+    const std::string script = dir + "/plots/" + name + ".gp";
+    std::ofstream(script) << s.str();
+    fs::remove(png);
+    RunGnuplot(script, log);
+    plots.push_back(png);
+  }
+  // The top view of every turning scenario's torso path with its fitted turning radius (a
+  // stepping turn: its path to 90 deg), and the speed over time of every stopping scenario
+  // (trial 1 each).
+  for (const RegressRun& run : runs) {
+    const bool turn = run.scenario.find("turn") != std::string::npos;
+    const bool stop = run.scenario.find("stop") != std::string::npos;
+    if ((!turn && !stop) || run.trial != 1) continue;
+    const std::string derived = fs::absolute(run.report + "/derived.csv").string();
+    const std::string truth = fs::absolute(run.report + "/ground_truth.csv").string();
+    const std::string planned = fs::absolute(run.report + "/plan.csv").string();
+    if (!fs::exists(derived) || !fs::exists(truth) || !fs::exists(planned)) {
+      check(false, run.scenario + ": derived.csv, ground_truth.csv and plan.csv for its figure");
+      continue;
+    }
+    auto value = [&](const char* key) {
+      const auto it = run.values.find(key);
+      return it == run.values.end() ? std::nan("") : it->second;
+    };
+    const std::string name = (turn ? "path_" : "speed_") + run.scenario;
+    const std::string png = fs::absolute(dir + "/plots/" + name + ".png").string();
+    std::string title;
+    std::ostringstream s;
+    s << kTerminal << "set output '" << png << "'\n"
+      << "set datafile separator ','\nset key top left\nset grid\n";
+    if (turn) {
+      const double radius = value("turn_radius"), path = value("step_turn_path_length");
+      title = run.scenario + ": top view of the torso path (truth); " +
+              (!std::isnan(radius) ? "turning radius " + Fixed(radius, 2) + " m"
+               : !std::isnan(path) ? "path to 90 deg " + Fixed(path, 2) + " m"
+                                   : std::string("no radius measured"));
+      s << "set title '" << title << "' noenhanced\nset size ratio -1\n"
+        << "set xlabel 'along the initial heading [m]'\nset ylabel 'lateral [m]'\n"
+        << "plot '" << derived << "' every ::1 using " << Col(d::kAlong, {}) << ":"
+        << Col(d::kLateral, {}) << " with lines lw 2 title 'torso'\n";
+    } else {
+      namespace logs = evaluation::logs;
+      const int v =
+          logs::ColumnNumber(logs::ground_truth::kLog, logs::ground_truth::kV_IB_I, "", {}, {});
+      const int v_cmd =
+          logs::ColumnNumber(logs::plan::kLog, logs::plan::kVForward, "", {}, LegsOf(derived));
+      title = run.scenario + ": speed (truth) and command; asked to stop at " +
+              Fixed(value("stop_speed"), 3) + " m/s, at rest " + Fixed(value("stop_time"), 2) +
+              " s and " + Fixed(value("stop_distance"), 3) + " m later";
+      s << "set title '" << title << "' noenhanced\n"
+        << "set xlabel 'time [s]'\nset ylabel 'speed [m/s]'\n"
+        << "plot '" << truth << "' every 12::1 using 2:(sqrt(column(" << v << ")**2+column("
+        << v + 1 << ")**2)) with lines title 'horizontal speed (truth)', '" << planned
+        << "' every ::1 using 2:" << v_cmd << " with steps lw 2 title 'commanded forward'\n";
+    }
     const std::string script = dir + "/plots/" + name + ".gp";
     std::ofstream(script) << s.str();
     fs::remove(png);
