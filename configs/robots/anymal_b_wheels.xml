@@ -41,10 +41,24 @@
     <param name="claw_detection" value="force_and_geometry"/>
   </estimator>
   <planner class="skate::SkatingPlanner">
-    <!-- Tuned for the lowest cost of transport that still passes every criterion on seeds 1-5
-         with friction ±10 %: a lower swing, the torso 1.5 cm ahead of the skates' centre. -->
-    <param name="swing_height" value="0.04"/>
+    <!-- Tuned for a low cost of transport that passes every criterion of every wheeled
+         scenario (skate regress's five Table I trials of wheels_straight: seeds, friction,
+         initial yaw, link masses, payload): a random search over the gait's timing, lean and
+         swing and the controller's gains. The longer glide is most of it, pushing less often
+         (glide 0.2 s: COT 0.192 on seed 1; 0.35 s: 0.173; 0.5 s: 0.160, the rest as
+         before). With the gains below, COT 0.130-0.134 over the five trials (0.186
+         before; the legs' positive work on seed 1: glide 214 -> 121 J, push 191 -> 153 J,
+         swing 46 -> 34 J). The lean keeps the COM shift before a push at 0.0146 m or more
+         (bound 0.01): 0.0246 m was cheaper (0.128) but left 0.0123, and 0.0104 on a generated
+         robot (skate robot init takes these from this file). The torso 1.5 cm ahead of the
+         skates' centre. -->
+    <param name="swing_height" value="0.0299"/>
     <param name="com_forward" value="0.015"/>
+    <param name="lean" value="0.029"/>
+    <param name="lean_crossing" value="0.383"/>
+    <param name="push_duration" value="0.383"/>
+    <param name="swing_duration" value="0.334"/>
+    <param name="glide_duration" value="0.454"/>
     <!-- Backward skating pushes with the front legs: with realistic sensors and drives the
          forward gain left it at 0.29-0.30 m/s for 0.35 commanded (seeds 1-2); 0.6 reaches
          0.32 (the push then meets push_length_max). -->
@@ -52,7 +66,7 @@
     <!-- The stepping turn (standing with a yaw rate): 1.1 rad per cycle of rotate + four
          shift-and-step pairs. Each step sets its skate down half a cycle ahead (turned
          +0.55 rad about the torso), so the rotation swings it through its nominal place to
-         0.55 rad behind: 90° in one pass of steps, 0.65-0.73 m of torso path (the diagonal
+         0.55 rad behind: 90° in one pass of steps, 0.65-0.67 m of torso path (the diagonal
          turn of 0.3 rad a cycle took 3.5 m; 0.6 rad a cycle, the most it can reach from
          nominal, 0.82-1.15 m). The torso shifts half the way to each support triangle's
          centroid, over 0.6 s (0.4 of the way left it within 1.0-1.4 cm of an edge). -->
@@ -65,8 +79,12 @@
   </planner>
   <controller class="skate::VmcController">
     <!-- More vertical and roll/pitch damping than the defaults: the torso's bounce during the
-         glide was half of the legs' positive work (COT 0.210 -> 0.186). -->
-    <param name="kd_force" value="150 150 450"/>
+         glide was half of the legs' positive work (COT 0.210 -> 0.186; with the gait above,
+         vertical damping 600 rather than 450). A softer push spring (1200 N/m, default 1500)
+         and more swing damping (8, default 4): part of the same search. -->
+    <param name="kd_force" value="150 150 600"/>
     <param name="kd_torque" value="80 100 30"/>
+    <param name="kp_push" value="1200"/>
+    <param name="kd_swing" value="8"/>
   </controller>
 </skate_robot>

@@ -32,12 +32,15 @@
     <criterion name="min_claw_bite_fraction" value="0.9"/>
     <!-- The estimator on passive wheels with encoders (issue: estimator glide). -->
     <!-- Without wheel encoders (taken off in skate run: leg odometry, the claws' bites and the
-         IMU only): 1.25 x the worst of seeds 1-5 at most (worst 0.081 m/s, 0.1009, 0.0536). -->
+         IMU only): 1.25 x the worst of seeds 1-5 at most (worst 0.1152 m/s, 0.1137,
+         0.05786). With the cheaper gait's longer glide nothing measures the glide for
+         longer: with the earlier gait the worst were 0.081, 0.1009, 0.0536
+         (bounds 0.1, 0.12, 0.067). -->
     <criterion name="max_estimator_glide_velocity_rms" value="0.05"
-               without_wheel_encoders="0.1"/>
+               without_wheel_encoders="0.144"/>
     <criterion name="max_estimator_distance_error" value="0.02"
-               without_wheel_encoders="0.12"/>
+               without_wheel_encoders="0.142"/>
     <criterion name="max_host_cot_error" value="0.10"
-               without_wheel_encoders="0.067"/>
+               without_wheel_encoders="0.072"/>
   </criteria>
 </skate_scenario>

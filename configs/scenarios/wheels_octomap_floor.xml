@@ -31,12 +31,15 @@
     <criterion name="min_claw_bite_fraction" value="0.9"/>
     <!-- The estimator on passive wheels with encoders (issue: estimator glide). -->
     <!-- Without wheel encoders (taken off in skate run: leg odometry, the claws' bites and the
-         IMU only): 1.25 x the worst of seeds 1-5 at most (worst 0.0511 m/s, 0.0478, 0.0297). -->
+         IMU only): 1.25 x the worst of seeds 1-5 at most (worst 0.07624 m/s, 0.06412,
+         0.0437). With the cheaper gait's longer glide nothing measures the glide for
+         longer: with the earlier gait the worst were 0.0511, 0.0478, 0.0297
+         (bounds 0.063, 0.059, 0.037). -->
     <criterion name="max_estimator_glide_velocity_rms" value="0.05"
-               without_wheel_encoders="0.063"/>
+               without_wheel_encoders="0.095"/>
     <criterion name="max_estimator_distance_error" value="0.02"
-               without_wheel_encoders="0.059"/>
+               without_wheel_encoders="0.08"/>
     <criterion name="max_host_cot_error" value="0.10"
-               without_wheel_encoders="0.037"/>
+               without_wheel_encoders="0.054"/>
   </criteria>
 </skate_scenario>

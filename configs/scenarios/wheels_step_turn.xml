@@ -3,7 +3,7 @@
      robot steps its skates around (1.1 rad per cycle: the torso yaws with every skate pivoting
      on its contact, then each leg steps over the support triangle of the other three to half a
      cycle ahead of its nominal place) until its heading has changed by more than 90°, within
-     1 m of torso path (seeds 1-5: 0.68-0.70 m; the turn of 0.3 rad a cycle took 3.5 m). EKF
+     1 m of torso path (seeds 1-5: 0.65-0.67 m; the turn of 0.3 rad a cycle took 3.5 m). EKF
      and seeded IMU noise. -->
 <skate_scenario name="wheels_step_turn" format="1">
   <robot config="../robots/anymal_b_wheels.xml"/>

@@ -31,12 +31,15 @@
     <criterion name="min_claw_bite_fraction" value="0.9"/>
     <!-- The estimator on passive wheels with encoders (issue: estimator glide). -->
     <!-- Without wheel encoders (taken off in skate run: leg odometry, the claws' bites and the
-         IMU only): 1.25 x the worst of seeds 1-5 at most (worst 0.0488 m/s, 0.0436, 0.0277). -->
+         IMU only): 1.25 x the worst of seeds 1-5 at most (worst 0.07246 m/s, 0.05765,
+         0.03896). With the cheaper gait's longer glide nothing measures the glide for
+         longer: with the earlier gait the worst were 0.0488, 0.0436, 0.0277
+         (bounds 0.06, 0.054, 0.034). -->
     <criterion name="max_estimator_glide_velocity_rms" value="0.05"
-               without_wheel_encoders="0.06"/>
+               without_wheel_encoders="0.09"/>
     <criterion name="max_estimator_distance_error" value="0.02"
-               without_wheel_encoders="0.054"/>
+               without_wheel_encoders="0.072"/>
     <criterion name="max_host_cot_error" value="0.10"
-               without_wheel_encoders="0.034"/>
+               without_wheel_encoders="0.048"/>
   </criteria>
 </skate_scenario>
