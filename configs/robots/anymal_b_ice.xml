@@ -26,6 +26,23 @@
     <!-- The blades' picks are at their toes: skating forward the hind picks brake; skating
          backward there is none to brake on, and the robot glides to a stop. -->
     <param name="backward_brake" value="off"/>
+    <!-- A cheaper gait than the defaults (issue 22), from a random search judged on
+         ice_straight and ice_turn, seeds 1-5: a longer glide, a larger lean, a higher swing.
+         ice_straight's COT 0.160-0.161 (0.213 with the defaults). The wheeled robot's gait,
+         gliding 0.454 s, skates straight on blades at about 0.13 but falls in ice_turn on every seed;
+         this one turns 1.29-1.30 rad with roll/pitch up to 0.188 (0.099 with the defaults). -->
+    <param name="lean" value="0.0329"/>
+    <param name="lean_crossing" value="0.327"/>
+    <param name="swing_height" value="0.0485"/>
+    <param name="push_duration" value="0.418"/>
+    <param name="swing_duration" value="0.305"/>
+    <param name="glide_duration" value="0.375"/>
   </planner>
-  <controller class="skate::VmcController"/>
+  <controller class="skate::VmcController">
+    <!-- More vertical, roll and pitch damping and swing damping than the defaults, as on
+         wheels: part of the same search. -->
+    <param name="kd_force" value="150 150 600"/>
+    <param name="kd_torque" value="80 100 30"/>
+    <param name="kd_swing" value="8"/>
+  </controller>
 </skate_robot>

@@ -87,8 +87,8 @@ TEST(SkatingAdaptation, BadPushAndSwingStartsAreRefusedAtTheirLine) {
        "<param name=\"backward_push_start\" value=\"claw\"/>",
        "<param name=\"backward_push_start\">: claw: the claw of leg LF does not come within 3 mm "
        "of the ground in 0.30 m of travel forward"},
-      // On the ice robot: the wheeled one sets its own glide_duration.
-      {"no_glide", "anymal_b_ice", kPlanner,
+      // On ANYmal-C: the ANYmal-B configs set their own glide_duration.
+      {"no_glide", "anymal_c_wheels", kPlanner,
        "<param name=\"push_start\" value=\"claw\"/><param name=\"glide_duration\" "
        "value=\"0.02\"/>",
        "glide_duration must be at least 50 ms"},
