@@ -164,10 +164,10 @@ class SkatingPlanner final : public MotionPlanner {
       p.Fail("turn_step_angle", what);
     }
     // Diagonal order, as a static walk: each step leaves a triangle the next shift can reach
-    // (around the stance, LF RF RH LH, the torso swayed further: 1.42-1.90 m to 90° against
-    // 0.82-1.15 m at 0.6 rad a cycle, and fell in 5 of 18 runs).
+    // (around the stance, LF RF RH LH, the torso swayed further at 0.6 rad a cycle: 1.42-1.68 m
+    // to 90° in the 12 of 18 runs that did not fall, against 0.82-1.15 m).
     // Turning right, its mirror image (LF for RF, LH for RH): a right turn with a lead in the
-    // left turn's order fell in 18 of 18 runs.
+    // left turn's order fell in 12 of 12 runs.
     const int step_order[4] = {front_[0], hind_[1], front_[1], hind_[0]};
     const int mirrored_order[4] = {front_[1], hind_[0], front_[0], hind_[1]};
     step_turn_.Configure(turn, nominal_p_BWi_, step_order, mirrored_order);
