@@ -46,7 +46,7 @@
          initial yaw, link masses, payload): a random search over the gait's timing, lean and
          swing and the controller's gains. The longer glide is most of it, pushing less often
          (glide 0.2 s: COT 0.192 on seed 1; 0.35 s: 0.173; 0.5 s: 0.160, the rest as
-         before). With the gains below, COT 0.130-0.134 over the five trials (0.186
+         before). With the gains below, COT 0.130-0.134 over the five trials (0.191-0.220
          before; the legs' positive work on seed 1: glide 214 -> 121 J, push 191 -> 153 J,
          swing 46 -> 34 J). The lean keeps the COM shift before a push at 0.0146 m or more
          (bound 0.01): 0.0246 m was cheaper (0.128) but left 0.0123, and 0.0104 on a generated
