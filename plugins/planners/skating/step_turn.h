@@ -70,7 +70,7 @@ class StepTurn {
   bool active() const { return segment_ != Segment::kIdle; }
   Segment segment() const { return segment_; }
   // The leg being stepped, or -1.
-  int stepping_leg() const { return segment_ == Segment::kStep ? orders_[side_][step_index_] : -1; }
+  int stepping_leg() const { return segment_ == Segment::kStep ? StepLeg() : -1; }
   double progress() const { return std::clamp(ts_ / duration_, 0.0, 1.0); }
 
   // Starts a turn at time t turning at `yaw_rate` (rad/s, sign = direction).
@@ -112,20 +112,18 @@ class StepTurn {
         phi_ -= psi_;
         psi_ = 0.0;
         // Going on in the same direction: step ahead for the next cycle; else to nominal.
-        const bool go_on = timing_.lead > 0.0 && requested_rate * direction_ > kMinRate;
-        SetStepTargets(go_on ? direction_ * timing_.lead * timing_.max_angle : 0.0);
-        step_index_ = 0;
-        BeginShift(t);
+        const bool go_on = timing_.lead > 0.0 && requested_rate * direction_ > 0.0;
+        BeginPass(t, go_on ? direction_ * timing_.lead * timing_.max_angle : 0.0);
         break;
       }
       case Segment::kShift: {
-        const int leg = orders_[side_][step_index_];
+        const int leg = StepLeg();
         step_from_ = feet_[leg];
         Begin(Segment::kStep, t, timing_.step);
         break;
       }
       case Segment::kStep:
-        feet_[orders_[side_][step_index_]] = target_[orders_[side_][step_index_]];
+        feet_[StepLeg()] = target_[StepLeg()];
         if (++step_index_ < 4) {
           BeginShift(t);
         } else {
@@ -140,13 +138,10 @@ class StepTurn {
         phi_ = target_phi_;
         if (phi_ == 0.0) {
           segment_ = Segment::kIdle;
-        } else if (requested_rate * direction_ > kMinRate) {
+        } else if (requested_rate * direction_ > 0.0) {
           BeginRotation(t, requested_rate);  // the skates ahead: the next cycle
         } else {
-          // No longer asked to turn with the skates ahead: back to nominal, no rotation.
-          SetStepTargets(0.0);
-          step_index_ = 0;
-          BeginShift(t);
+          BeginPass(t, 0.0);  // no longer asked to turn: back to nominal, no rotation
         }
         break;
       case Segment::kIdle:
@@ -212,6 +207,17 @@ class StepTurn {
     Begin(Segment::kRotate, t, duration);
   }
 
+  // The leg the pass steps now (this turn's order).
+  int StepLeg() const { return orders_[side_][step_index_]; }
+
+  // A pass of four shifts and steps setting the skates down at their nominal places turned by
+  // phi about B.
+  void BeginPass(double t, double phi) {
+    SetStepTargets(phi);
+    step_index_ = 0;
+    BeginShift(t);
+  }
+
   // Where the coming steps set the skates down: their nominal places turned by phi about B.
   void SetStepTargets(double phi) {
     target_phi_ = phi;
@@ -224,7 +230,7 @@ class StepTurn {
 
   // Over the support triangle of the legs other than the next to step.
   void BeginShift(double t) {
-    const int leg = orders_[side_][step_index_];
+    const int leg = StepLeg();
     Eigen::Vector2d centroid = Eigen::Vector2d::Zero(), all = Eigen::Vector2d::Zero();
     for (int i = 0; i < 4; ++i) {
       all += feet_[i].head<2>() / 4.0;
@@ -235,8 +241,6 @@ class StepTurn {
     shift_y_ = QuinticSegment({delta_.y(), 0.0, 0.0}, {target.y(), 0.0, 0.0}, timing_.shift);
     Begin(Segment::kShift, t, timing_.shift);
   }
-
-  static constexpr double kMinRate = 1e-3;  // rad/s: asked to turn above it
 
   StepTurnTiming timing_;
   Eigen::Vector3d nominal_[4];
