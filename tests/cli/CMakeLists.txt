@@ -42,3 +42,9 @@ add_test(NAME cli.evaluate_missing_files
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/evaluate_missing_files.sh $<TARGET_FILE:skate>
                  ${PROJECT_SOURCE_DIR})
 set_tests_properties(cli.evaluate_missing_files PROPERTIES LABELS integration TIMEOUT 180)
+
+# Broken Table I references (configs/reference): refused before any run, naming file and line.
+add_test(NAME cli.regress_broken_reference
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/regress_broken_reference.sh $<TARGET_FILE:skate>
+                 ${PROJECT_SOURCE_DIR})
+set_tests_properties(cli.regress_broken_reference PROPERTIES LABELS unit TIMEOUT 60)

@@ -44,23 +44,46 @@ std::vector<std::string> SplitCsv(const std::string& line) {
   return out;
 }
 
-std::vector<std::vector<std::string>> ReadCsv(const std::string& path, size_t min_fields) {
+// A CSV file's data rows with their line numbers (the header and `#` comments skipped).
+struct CsvRow {
+  int line{0};
+  std::vector<std::string> fields;
+};
+
+std::vector<CsvRow> ReadCsv(const std::string& path, size_t min_fields) {
   std::ifstream in(path);
   if (!in) throw std::runtime_error("cannot read " + path);
-  std::vector<std::vector<std::string>> rows;
+  std::vector<CsvRow> rows;
   std::string line;
   std::getline(in, line);  // header
   int number = 1;
   while (std::getline(in, line)) {
     ++number;
     if (line.empty() || line[0] == '#') continue;
-    rows.push_back(SplitCsv(line));
-    if (rows.back().size() < min_fields) {
+    rows.push_back({number, SplitCsv(line)});
+    if (rows.back().fields.size() < min_fields) {
       throw std::runtime_error(path + ":" + std::to_string(number) + ": expected " +
                                std::to_string(min_fields) + " fields");
     }
   }
   return rows;
+}
+
+// Field `index` of a row as a number; empty is NaN when `empty_ok` (a gait the paper did not
+// measure).
+double CsvNumber(const std::string& path, const CsvRow& row, size_t index, const char* what,
+                 bool empty_ok) {
+  const std::string& text = row.fields[index];
+  if (text.empty() && empty_ok) return std::nan("");
+  try {
+    size_t used = 0;
+    const double value = std::stod(text, &used);
+    if (used == text.size() && std::isfinite(value)) return value;
+  } catch (const std::exception&) {
+  }
+  throw std::runtime_error(path + ":" + std::to_string(row.line) + ": field " +
+                           std::to_string(index + 1) + " (" + what + "): expected a number" +
+                           (empty_ok ? " or nothing" : "") + ", got '" + text + "'");
 }
 
 struct Stat {
@@ -232,16 +255,26 @@ const RegressGait* RegressReference::GaitOfScenario(const std::string& scenario)
 
 RegressReference LoadRegressReference(const std::string& dir) {
   RegressReference r;
-  for (const auto& row : ReadCsv(dir + "/paper_table1.csv", 9)) {
+  const std::string table = dir + "/paper_table1.csv";
+  static const char* const kPaperFields[6] = {"power_mean",   "power_std", "velocity_mean",
+                                              "velocity_std", "cot_mean",  "cot_std"};
+  for (const CsvRow& row : ReadCsv(table, 9)) {
     RegressGait g;
-    g.gait = row[0];
-    g.scenario = row[1];
-    for (int i = 0; i < 6; ++i) g.paper[i] = std::stod(row[2 + i]);
-    g.source = row[8];
+    g.gait = row.fields[0];
+    g.scenario = row.fields[1];
+    if (g.gait.empty() || g.gait.find('_') != std::string::npos) {
+      // The bands name gaits as cot_<gait> and ratio_<gait>_<gait>.
+      throw std::runtime_error(table + ":" + std::to_string(row.line) +
+                               ": expected a gait name without '_', got '" + g.gait + "'");
+    }
+    for (int i = 0; i < 6; ++i) g.paper[i] = CsvNumber(table, row, 2 + i, kPaperFields[i], true);
+    g.source = row.fields[8];
     r.gaits.push_back(g);
   }
-  for (const auto& row : ReadCsv(dir + "/cot_bands.csv", 4)) {
-    r.bands.push_back({row[0], row[3], std::stod(row[1]), std::stod(row[2])});
+  const std::string bands = dir + "/cot_bands.csv";
+  for (const CsvRow& row : ReadCsv(bands, 4)) {
+    r.bands.push_back({row.fields[0], row.fields[3], CsvNumber(bands, row, 1, "min", false),
+                       CsvNumber(bands, row, 2, "max", false)});
   }
   return r;
 }
@@ -351,7 +384,11 @@ std::vector<std::string> WriteRegressReport(const RegressOptions& o,
       csv << r.gait->gait << "," << r.gait->scenario << "," << r.power.n << "," << r.power.mean
           << "," << r.power.std << "," << r.speed.mean << "," << r.speed.std << "," << r.cot.mean
           << "," << r.cot.std;
-      for (double x : r.gait->paper) csv << "," << x;
+      // A gait the paper did not measure (ice) leaves its paper cells empty.
+      for (double x : r.gait->paper) {
+        csv << ",";
+        if (!std::isnan(x)) csv << x;
+      }
       csv << "\n";
     }
   }

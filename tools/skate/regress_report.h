@@ -13,7 +13,8 @@ namespace skate::tools {
 
 struct RegressGait {
   std::string gait, scenario, source;
-  double paper[6] = {};  // power mean, std; velocity mean, std; COT mean, std
+  // Power mean, std; velocity mean, std; COT mean, std. NaN: not in the paper (ice).
+  double paper[6] = {};
 };
 
 struct RegressBand {
