@@ -20,29 +20,43 @@
     <!-- A blade glides under any along-glide push force: the claw is known to be down from
          the foot's pitch onto its toe, not from the estimated force. -->
     <param name="claw_detection" value="geometry"/>
+    <!-- Down only once the claw is 0.2 mm below the blade's lowest point (the blade lifted, the
+         whole leg's load on the claw), up again at 0.1 mm above it. With the default
+         (down within 0.2 mm above) the first push from rest was taken as planted while the
+         blade still carried 40 % of the leg's load (claw 52 N, blade 35 N): the claw slid at
+         its friction, 0.8, leg odometry read the slide as the torso's speed, and the estimate
+         left that push 0.20-0.22 m/s fast; nothing measures the glide until the next push, so
+         the distance error was 3-7 % (ice_straight, seeds 1-5 and regress's trials). Now
+         0.3-0.8 %. -->
+    <param name="claw_contact_height" value="-0.0002"/>
+    <param name="claw_release_height" value="0.0001"/>
     <param name="imu_yaw_noise" value="0.01"/>
   </estimator>
   <planner class="skate::SkatingPlanner">
     <!-- The blades' picks are at their toes: skating forward the hind picks brake; skating
          backward there is none to brake on, and the robot glides to a stop. -->
     <param name="backward_brake" value="off"/>
-    <!-- A cheaper gait than the defaults (issue 22), from a random search judged on
-         ice_straight and ice_turn, seeds 1-5: a longer glide, a larger lean, a higher swing.
-         ice_straight's COT 0.160-0.161 (0.213 with the defaults). The wheeled robot's gait,
-         gliding 0.454 s, skates straight on blades at about 0.13 but falls in ice_turn on every seed;
-         this one turns 1.29-1.30 rad with roll/pitch up to 0.188 (0.099 with the defaults). -->
-    <param name="lean" value="0.0329"/>
-    <param name="lean_crossing" value="0.327"/>
-    <param name="swing_height" value="0.0485"/>
-    <param name="push_duration" value="0.418"/>
-    <param name="swing_duration" value="0.305"/>
-    <param name="glide_duration" value="0.375"/>
+    <!-- A cheaper gait than the defaults (issue 22), from a random search with the claw
+         detection above, judged on ice_straight (seeds 1-5 and regress's five trials),
+         ice_turn (seeds 1-5, regress's trial conditions, and a claw threshold 0.1 mm lower),
+         ice_straight_60s: a longer glide, a larger lean, a shorter swing. ice_straight's COT
+         0.154-0.156 over seeds 1-10 (0.213 with the defaults); ice_turn's roll/pitch at most
+         0.10 (seeds 1-10). The gait before it (glide 0.375 s, lean 0.0329 m, swing 0.0485 m,
+         push 0.418 s, swing 0.305 s, kd_force z 600, kd_swing 8: COT 0.160) fell in ice_turn
+         on seeds 2 and 4 (and 1) with each of four claw thresholds 0.2-0.5 mm below the
+         default: it turned on a knife edge. The wheeled robot's gait, gliding 0.454 s, skates straight on
+         blades at about 0.13 but falls in ice_turn on every seed. -->
+    <param name="lean" value="0.0295"/>
+    <param name="lean_crossing" value="0.276"/>
+    <param name="swing_height" value="0.0313"/>
+    <param name="push_duration" value="0.393"/>
+    <param name="swing_duration" value="0.277"/>
+    <param name="glide_duration" value="0.413"/>
   </planner>
   <controller class="skate::VmcController">
-    <!-- More vertical, roll and pitch damping and swing damping than the defaults, as on
-         wheels: part of the same search. -->
-    <param name="kd_force" value="150 150 600"/>
+    <!-- More vertical, roll and pitch damping than the defaults, as on wheels: part of the
+         same search. -->
+    <param name="kd_force" value="150 150 450"/>
     <param name="kd_torque" value="80 100 30"/>
-    <param name="kd_swing" value="8"/>
   </controller>
 </skate_robot>

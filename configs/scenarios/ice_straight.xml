@@ -29,10 +29,16 @@
     <criterion name="max_ground_truth_readers" value="0"/>
     <criterion name="min_claw_bite_fraction" value="0.9"/>
     <!-- The estimator on ice, no wheel encoders (leg odometry, IMU, AHRS yaw): 1.25 × the
-         worst of seeds 1-5 (glide RMS 0.044-0.051 m/s, distance error 3.0-4.4 %, host COT
-         error 2.6-3.7 %). -->
+         worst of seeds 1-5 when set (glide RMS 0.044-0.051 m/s, distance error 3.0-4.4 %, host
+         COT error 2.6-3.7 %). With the claw taken as down only once the blade has lifted
+         (anymal_b_ice.xml) seeds 1-5 measure 0.017-0.022 m/s, 0.3-0.8 %, 0.3-1.4 %; the
+         bounds are kept. As a Table I gait (skate regress) the trials give the simulated robot
+         masses the host does not know (a 2.5 kg payload, links × 0.95): the host's COT, with
+         its model's mass, is off by about as much (5.9 %, 7.4 %; on wheels 5.7 %, 5.9 %), so
+         the host COT bound is the wheeled scenarios' 0.10, not 1.25 × the nominal runs'
+         0.047. -->
     <criterion name="max_estimator_glide_velocity_rms" value="0.065"/>
     <criterion name="max_estimator_distance_error" value="0.055"/>
-    <criterion name="max_host_cot_error" value="0.047"/>
+    <criterion name="max_host_cot_error" value="0.10"/>
   </criteria>
 </skate_scenario>
