@@ -1,6 +1,6 @@
 // `skate regress`: every scenario of configs/scenarios through `skate run` (as many at a time as
-// the machine has cores; each run leases its own DDS domain), the
-// paper's Table I gaits (skating on wheels, static walk, trot) five times each with varied
+// the machine has cores; each run leases its own DDS domain), the Table I gaits (the paper's
+// skating on wheels, static walk and trot, and skating on ice) five times each with varied
 // seeds (IMU noise) and ground friction, then a report folder: Table I in Markdown and CSV
 // beside the paper's numbers, the COT bands and ratios checked, and gnuplot figures.
 
