@@ -140,6 +140,14 @@ void WheelSkate::Configure(const PluginContext& context) {
   wheel.X_FP.translation() = GetVector3(params, "axle_position", Eigen::Vector3d::Zero());
   wheel.friction = params.GetDouble("friction", 0.8, 0.0, 2.0);
   wheel.rolling_resistance = params.GetDouble("rolling_resistance", 0.015, 0.0, 0.5);
+  // An axle brake (a reconfigurable skate): its holding torque and the time it takes to engage.
+  wheel.lock_torque = params.GetDouble("lock_torque", 0.0, 0.0, 100.0, "N·m");
+  if (wheel.lock_torque > 0.0) {
+    wheel.lock_engage_time = params.GetDouble("lock_engage_time", 0.1, 0.001, 5.0, "s");
+  } else if (params.Has("lock_engage_time")) {
+    throw ConfigError(params.file(), params.line(), params.owner(),
+                      "param lock_engage_time needs a lock_torque > 0");
+  }
   ConfigureCommon(params, wheel, wheel.friction);
 }
 

@@ -143,6 +143,13 @@ void CheckPrimitive(const std::string& urdf_file, const SkatePrimitive& p) {
     throw ConfigError(urdf_file, 0, "<skate>", what + ": " + why);
   };
   if (!(p.mass >= 0.0) || !std::isfinite(p.mass)) fail("expected a mass >= 0");
+  if (!(p.lock_torque >= 0.0) || !std::isfinite(p.lock_torque)) fail("expected lock_torque >= 0");
+  if (p.lock_torque > 0.0 && p.kind != SkatePrimitive::Kind::kWheel) {
+    fail("expected a lock only on a wheel (a brake on its axle)");
+  }
+  if (p.lock_torque > 0.0 && !(p.lock_engage_time > 0.0 && std::isfinite(p.lock_engage_time))) {
+    fail("expected lock_engage_time > 0 for a lock");
+  }
   if (p.kind == SkatePrimitive::Kind::kMount) return;
   if (!(p.radius > 0.0)) fail("expected a radius > 0");
   if (p.kind == SkatePrimitive::Kind::kWheel && !(p.width > 0.0)) fail("expected a width > 0");
@@ -243,6 +250,10 @@ BuiltRobot BuildRobot(const RobotModel& model, const SimRobotDescription& robot,
       s.link = link;
       s.radius = p.radius;
       s.rolling_resistance = p.rolling_resistance;
+      if (p.kind == SkatePrimitive::Kind::kWheel) {
+        s.lock_torque = p.lock_torque;
+        s.lock_engage_time = p.lock_engage_time;
+      }
       out.skate_links.push_back(s);
     }
   }
@@ -353,6 +364,14 @@ BuiltRobot BuildRobot(const RobotModel& model, const SimRobotDescription& robot,
       out.limits.push_back(std::make_unique<btMultiBodyJointLimitConstraint>(
           &mb, j, btScalar(joint.lower), btScalar(joint.upper)));
     }
+  }
+  // Wheel locks (after finalizeMultiDof: a constraint sizes its Jacobians from the body's DOFs),
+  // released at start: no impulse until asked to lock.
+  for (SkateLink& s : out.skate_links) {
+    if (s.lock_torque <= 0.0) continue;
+    out.locks.push_back(
+        std::make_unique<btMultiBodyJointMotor>(&mb, s.link, btScalar(0), btScalar(0)));
+    s.lock = out.locks.back().get();
   }
   return out;
 }

@@ -9,6 +9,7 @@
 
 #include <BulletDynamics/Featherstone/btMultiBody.h>
 #include <BulletDynamics/Featherstone/btMultiBodyJointLimitConstraint.h>
+#include <BulletDynamics/Featherstone/btMultiBodyJointMotor.h>
 #include <BulletDynamics/Featherstone/btMultiBodyLinkCollider.h>
 
 #include "contact_friction.h"
@@ -30,6 +31,13 @@ struct SkateLink {
   double radius{0.0};
   double rolling_resistance{0.0};
   btMultiBodyLinkCollider* collider{nullptr};
+  // A lockable wheel's brake (SkatePrimitive::lock_torque > 0): a velocity motor with target 0
+  // whose impulse bound is the holding torque times dt, so it only resists the rotation
+  // (Coulomb friction on the axle); nullptr when the wheel has no lock.
+  btMultiBodyJointMotor* lock{nullptr};
+  double lock_torque{0.0};       // N·m
+  double lock_engage_time{0.0};  // s
+  double lock_level{0.0};        // holding torque / lock_torque now, 0..1
 };
 
 struct BuiltRobot {
@@ -37,6 +45,7 @@ struct BuiltRobot {
   std::vector<std::unique_ptr<btCollisionShape>> shapes;
   std::vector<std::unique_ptr<btMultiBodyLinkCollider>> colliders;
   std::vector<std::unique_ptr<btMultiBodyJointLimitConstraint>> limits;
+  std::vector<std::unique_ptr<btMultiBodyJointMotor>> locks;  // lockable wheels' brakes
   // Pose of each Bullet link frame (the body's principal inertia frame K at its COM) in the
   // robot-model body frame it belongs to: index 0 = base, i + 1 = link i. Skate links: in F.
   Eigen::Isometry3d X_BK0{Eigen::Isometry3d::Identity()};

@@ -58,6 +58,7 @@ struct Simulator::Impl {
   ~Impl() {
     // Bullet's world touches its objects when it dies: take them out first.
     for (auto& c : robot.limits) world.removeMultiBodyConstraint(c.get());
+    for (auto& c : robot.locks) world.removeMultiBodyConstraint(c.get());
     if (robot.body) world.removeMultiBody(robot.body.get());
     for (auto& c : robot.colliders) world.removeCollisionObject(c.get());
     for (auto& o : terrain.objects) world.removeCollisionObject(o.get());
@@ -157,6 +158,7 @@ Simulator::Simulator(const SimRobotDescription& robot, const WorldDescription& w
   }
   w.addMultiBody(m.robot.body.get());
   for (auto& c : m.robot.limits) w.addMultiBodyConstraint(c.get());
+  for (auto& c : m.robot.locks) w.addMultiBodyConstraint(c.get());
 
   const int n_links = m.mb().getNumLinks();
   m.omega_local.assign(n_links + 1, btVector3(0, 0, 0));
@@ -200,6 +202,8 @@ Simulator::Simulator(const SimRobotDescription& robot, const WorldDescription& w
                     ? 1.0
                     : 1.0 - std::exp(-dt_ / drive.torque_time_constant);
   gt.wheel_q.setZero(model_->num_legs());
+  gt.wheel_lock.setZero(model_->num_legs());
+  wheel_lock_requested_.assign(static_cast<size_t>(model_->num_legs()), false);
   sensor_truth_.q.setZero(n);
   sensor_truth_.tau.setZero(n);
 
@@ -394,6 +398,10 @@ void Simulator::SetCommand(const JointCommand& command) {
   m.newest_command = slot;
 }
 
+void Simulator::SetWheelLock(int leg, bool locked) {
+  wheel_lock_requested_.at(static_cast<size_t>(leg)) = locked;
+}
+
 void Simulator::Step() {
   started_ = true;
   Impl& m = *impl_;
@@ -454,6 +462,17 @@ void Simulator::Step() {
     const double fade = std::clamp(w_roll / options_.rolling_resistance_smoothing, -1.0, 1.0);
     const double moment = -sl.rolling_resistance * normal * sl.radius * fade;
     mb.addLinkTorque(sl.link, ToBullet(Eigen::Vector3d(moment * a)));
+  }
+
+  // Wheel locks: each lock's holding torque moves towards its bound (locked) or zero at the
+  // rate its engage time gives; its motor may apply at most that torque for this step, against
+  // the wheel's rotation only (target rate 0).
+  for (internal::SkateLink& sl : m.robot.skate_links) {
+    if (sl.lock == nullptr) continue;
+    const double target = wheel_lock_requested_[static_cast<size_t>(sl.leg)] ? 1.0 : 0.0;
+    const double rate = dt_ / sl.lock_engage_time;
+    sl.lock_level += std::clamp(target - sl.lock_level, -rate, rate);
+    sl.lock->setMaxAppliedImpulse(btScalar(sl.lock_level * sl.lock_torque * dt_));
   }
 
   // Exactly one internal step of dt (maxSubSteps = 0): fixed-step accumulation could take 0
@@ -563,6 +582,11 @@ void Simulator::UpdateGroundTruth() {
     const std::vector<int>& wheels = m.robot.wheels_of_leg[l];
     const int w = m.robot.encoder_wheel_of_leg[l];  // the encoder's
     gt.wheel_q[l] = w < 0 ? 0.0 : mb.getJointPos(m.robot.skate_links[w].link);
+    gt.wheel_lock[l] = 0.0;
+    for (int s : wheels) {
+      const internal::SkateLink& sl = m.robot.skate_links[static_cast<size_t>(s)];
+      gt.wheel_lock[l] = std::max(gt.wheel_lock[l], sl.lock_level * sl.lock_torque);
+    }
     // The loaded wheel: of several, the one with the largest normal force (ties, all in the
     // air: the encoder's, else the first).
     int loaded = w >= 0 ? w : wheels.empty() ? -1 : wheels.front();

@@ -48,3 +48,9 @@ skate_add_test(step_turn_config_test LABEL unit SOURCES step_turn_config_test.cc
   LIBS skate::sim_physics)
 add_dependencies(step_turn_config_test skate_skates skate_estimators skate_planners
                  skate_controllers skate_ekf skate_skating_planner skate_vmc)
+
+# The wheel lock alone (a reconfigurable skate): holds on the 10° incline, slips at its bound,
+# engages and lets go in its declared time, only resists.
+skate_add_test(wheel_lock_test LABEL integration TIMEOUT 120
+  SOURCES wheel_lock_test.cc LIBS skate::sim_physics)
+add_dependencies(wheel_lock_test skate_skates)

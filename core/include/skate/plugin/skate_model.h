@@ -46,6 +46,12 @@ struct SkatePrimitive {
   // the marks say which legs have one, at most one wheel per leg (SkateGeometry::EncoderWheel).
   enum class Encoder { kNone, kEveryLeg, kLeftLegs, kRightLegs };
   Encoder encoder{Encoder::kNone};
+  // A wheel lock (a reconfigurable skate; the design's one exception to its physics contract):
+  // a brake on the axle that only resists the wheel's rotation, never drives it, holding at
+  // most `lock_torque` (N·m; 0: no lock). Its holding torque rises linearly to that bound over
+  // `lock_engage_time` (s) once asked to lock, and falls as fast once asked to let go.
+  double lock_torque{0.0};
+  double lock_engage_time{0.0};
 
   // Whether the leg whose nominal foot is at x = foot_x_B in B carries it (see `end`).
   bool CarriedBy(double foot_x_B) const { return end == 0 || end == (foot_x_B > 0.0 ? 1 : -1); }

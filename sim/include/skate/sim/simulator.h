@@ -10,6 +10,13 @@
 // c_rr·N·r of the ground's normal force N acting ahead of the contact patch, applied to the
 // wheel about its axle, opposing its rolling (see Simulator::Step). It is a contact force,
 // it changes no linear momentum, and its reaction goes to the ground.
+// The one constraint beyond joints, limits and contacts (the design's one exception, for a
+// reconfigurable skate): a wheel lock the skate model declares (SkatePrimitive::lock_torque).
+// It is a brake on the axle, Coulomb friction between wheel and foot: a velocity constraint to
+// zero rate whose impulse per step is bounded by the holding torque times dt, so it only ever
+// resists the rotation, never drives it, and slips beyond its bound; its holding torque rises
+// linearly from zero to the bound over lock_engage_time once asked (SetWheelLock) and falls
+// as fast when let go. Its reaction acts on the foot, inside the robot.
 //
 // Model/Data split: the robot description is fixed at construction, every per-step buffer is
 // allocated there too; Step() does not allocate (Bullet's own pools aside, which stop growing
@@ -144,6 +151,9 @@ struct GroundTruth {
   // one-wheel skate; of several, the one on the ground: a lifted wheel spins freely and says
   // nothing about rolling), rad/s; 0 if none.
   Eigen::VectorXd wheel_qd;
+  // Per leg, the holding torque its wheel locks may apply now (the largest of its wheels), N·m:
+  // 0 released or no lock, the skate's lock_torque once engaged (SetWheelLock).
+  Eigen::VectorXd wheel_lock;
   std::vector<LegGroundTruth> legs;
   // Every contact force on the robot (skates and any other link), N.
   Eigen::Vector3d f_contact_I{Eigen::Vector3d::Zero()};
@@ -203,6 +213,15 @@ class Simulator {
   void SetCommand(const JointCommand& command);
   // One physics step of dt().
   void Step();
+  // Asks leg `leg`'s wheel locks to engage (true) or let go: each one's holding torque then
+  // moves linearly to its bound or to zero over the skate's lock_engage_time
+  // (SkatePrimitive::lock_torque). A leg without a lock ignores it; an unknown leg is
+  // std::out_of_range. Real-time safe.
+  void SetWheelLock(int leg, bool locked);
+  // Whether leg `leg` is asked to lock (SetWheelLock).
+  bool wheel_lock_requested(int leg) const {
+    return wheel_lock_requested_.at(static_cast<size_t>(leg));
+  }
 
   // What the robot's sensors read now (skate/sim/sensor_model.h: noisy, biased, quantised,
   // `latency_steps` old); `control_step` is the lockstep step k. `frame` should be sized for
@@ -239,6 +258,7 @@ class Simulator {
   VelocityMonitor velocity_monitor_;
   std::int64_t non_finite_commands_{0};
   bool started_{false};
+  std::vector<bool> wheel_lock_requested_;  // per leg
 
   std::unique_ptr<SensorModel> sensors_;
   SensorTruth sensor_truth_;  // workspace
