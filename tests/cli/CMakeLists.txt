@@ -29,7 +29,7 @@ set_tests_properties(cli.check_broken_setup PROPERTIES LABELS unit TIMEOUT 120)
 
 add_test(NAME cli.plugins COMMAND skate plugins)
 set_tests_properties(cli.plugins PROPERTIES LABELS unit TIMEOUT 60
-  PASS_REGULAR_EXPRESSION "skate::WheelSkate +skate::SkateModel v2.*skate::PointFoot")
+  PASS_REGULAR_EXPRESSION "skate::WheelSkate +skate::SkateModel v3.*skate::PointFoot")
 
 # A broken config: non-zero exit, and the message points at the file and line.
 add_test(NAME cli.check_broken_config

@@ -50,7 +50,7 @@ if [[ $mode == abi ]]; then
 fi
 
 grep -q "^$plugin (inline_skate, SDK .*, ABI $abi)" <<<"$out"
-grep -q "inline::InlineSkate .*skate::SkateModel v2" <<<"$out"
+grep -q "inline::InlineSkate .*skate::SkateModel v3" <<<"$out"
 grep -q "$prefix/lib/skate/plugins/libskate_skates.so" <<<"$out"
 "$prefix/bin/skate" check "$configs/anymal_b_inline.xml"
 

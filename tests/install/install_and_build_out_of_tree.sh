@@ -24,7 +24,7 @@ cmake --build "$work/oot" >"$work/build.log" || { cat "$work/build.log"; exit 1;
 # The moved install finds its own plugins, and the third-party one through SKATE_PLUGIN_PATH.
 out=$(SKATE_PLUGIN_PATH="$work/oot" "$prefix/bin/skate" plugins)
 echo "$out"
-grep -q "oot::TinyFoot .*skate::SkateModel v2" <<<"$out"
+grep -q "oot::TinyFoot .*skate::SkateModel v3" <<<"$out"
 grep -q "$prefix/lib/skate/plugins/libskate_skates.so" <<<"$out"
 # pkg-config works from the moved prefix too.
 includedir=$(PKG_CONFIG_PATH="$prefix/lib/pkgconfig" pkg-config --variable=includedir skate)

@@ -88,7 +88,8 @@ class SKATE_API SkateModel : public Plugin {
  public:
   static constexpr const char* kInterfaceName = "skate::SkateModel";
   // 2: SkatePrimitive::encoder (a plugin built against 1 lays SkatePrimitive out differently).
-  static constexpr unsigned kInterfaceVersion = 2;
+  // 3: SkatePrimitive::lock_torque, lock_engage_time (a wheel lock).
+  static constexpr unsigned kInterfaceVersion = 3;
   ~SkateModel() override;
 
   // Bullet-free description for the simulator (configure-time; may allocate).
