@@ -35,6 +35,7 @@ void RollingSkate::ConfigureCommon(const ParameterReader& params, const SkatePri
   geometry_.primitives.push_back(glide);
   p_FC_F_ = glide.X_FP.translation();
   glide_radius_ = glide.radius;
+  lock_force_ = glide.lock_torque > 0.0 ? glide.lock_torque / glide.radius : 0.0;
 
   SkatePrimitive claw;
   claw.kind = SkatePrimitive::Kind::kClaw;
@@ -126,6 +127,16 @@ void RollingSkate::ComputeConstraintRows(LegPhase phase, const Eigen::Matrix3d& 
       rows->Clear();  // a swing leg carries no force: the controller leaves it out of the QP
       return;
   }
+}
+
+void RollingSkate::ComputeLockedConstraintRows(const Eigen::Matrix3d& R_CT,
+                                               ContactConstraintRows* rows) const {
+  // The locked wheel stands like a foot on its rubber (mu_lateral: the controller's estimate,
+  // below the physical friction), and its brake slips beyond lock_force_ along the glide.
+  internal::AddFrictionPyramid(R_CT, mu_lateral_, f_normal_min_, f_normal_max_, rows);
+  const Eigen::Vector3d t = R_CT.col(0);
+  rows->AddInequality(t, lock_force_);
+  rows->AddInequality(-t, lock_force_);
 }
 
 void WheelSkate::Configure(const PluginContext& context) {

@@ -16,6 +16,9 @@ class RollingSkate : public SkateModel {
   void ComputeConstraintRows(LegPhase phase, const Eigen::Matrix3d& R_CT,
                              ContactConstraintRows* rows) const override;
   bool GlidesIn(LegPhase phase) const override { return phase == LegPhase::kStance; }
+  bool CanLock() const override { return lock_force_ > 0.0; }
+  void ComputeLockedConstraintRows(const Eigen::Matrix3d& R_CT,
+                                   ContactConstraintRows* rows) const override;
 
  protected:
   // Reads the parameters every rolling skate has and fills the claw and mount primitives;
@@ -37,6 +40,9 @@ class RollingSkate : public SkateModel {
   double mu_push_{0.0};
   double f_normal_min_{0.0};
   double f_normal_max_{0.0};
+  // N: the force along the glide the glide primitive's lock holds at its rim (lock_torque /
+  // radius), 0 without a lock.
+  double lock_force_{0.0};
 };
 
 class WheelSkate final : public RollingSkate {

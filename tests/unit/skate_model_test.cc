@@ -85,6 +85,33 @@ TEST_F(SkateModelTest, GlidingUsesTheFrictionTriangle) {
   EXPECT_EQ(rows.num_inequalities + rows.num_equalities, 0);
 }
 
+TEST_F(SkateModelTest, ALockedWheelStandsOnAPyramidBoundedByItsLock) {
+  // 1 N·m on a 4 cm wheel holds 25 N along the glide; μ_lat 0.5 gives faces at 0.35.
+  auto wheel = Make("skate::WheelSkate",
+                    "<skate><param name=\"mu_lateral\" value=\"0.5\"/>"
+                    "<param name=\"lock_torque\" value=\"1\"/>"
+                    "<param name=\"lock_engage_time\" value=\"0.2\"/></skate>");
+  ASSERT_TRUE(wheel->CanLock());
+  EXPECT_DOUBLE_EQ(wheel->Geometry().primitives[0].lock_torque, 1.0);
+  EXPECT_DOUBLE_EQ(wheel->Geometry().primitives[0].lock_engage_time, 0.2);
+  ContactConstraintRows rows;
+  const Eigen::Matrix3d R_CT = Eigen::Matrix3d::Identity();  // glide x, lateral y, normal z
+  wheel->ComputeLockedConstraintRows(R_CT, &rows);
+  EXPECT_EQ(rows.num_equalities, 0);
+  EXPECT_TRUE(Satisfies(rows, {20.0, 0.0, 100.0}));    // braking along the glide
+  EXPECT_TRUE(Satisfies(rows, {-20.0, 30.0, 100.0}));  // both ways, and sideways
+  EXPECT_FALSE(Satisfies(rows, {30.0, 0.0, 300.0}));   // beyond what the lock holds
+  EXPECT_FALSE(Satisfies(rows, {20.0, 0.0, 50.0}));    // beyond the friction pyramid
+  EXPECT_FALSE(Satisfies(rows, {0.0, 0.0, 2.0}));      // below λ_N,min
+  // Rolling (the lock released), the friction triangle as before: nothing along the glide.
+  wheel->ComputeConstraintRows(LegPhase::kStance, R_CT, &rows);
+  EXPECT_FALSE(Satisfies(rows, {20.0, 0.0, 100.0}));
+  // Without a lock, and on blades, nothing to lock.
+  EXPECT_FALSE(Make("skate::WheelSkate")->CanLock());
+  EXPECT_FALSE(Make("skate::IceBladeSkate")->CanLock());
+  EXPECT_FALSE(Make("skate::PointFoot")->CanLock());
+}
+
 TEST_F(SkateModelTest, RowsFollowTheContactFrame) {
   auto wheel = Make("skate::WheelSkate");
   ContactConstraintRows rows;

@@ -108,6 +108,17 @@ class SKATE_API SkateModel : public Plugin {
 
   // True when the skate cannot transmit force along its glide direction in `phase`.
   virtual bool GlidesIn(LegPhase phase) const = 0;
+
+  // Whether the skate can be locked to stand like a foot (a wheel lock:
+  // SkatePrimitive::lock_torque > 0). Configure-time.
+  virtual bool CanLock() const { return false; }
+  // The rows of a leg standing on its locked skate: a friction pyramid in place of the
+  // rolling's friction triangle, the force along the glide at most what the locks hold at the
+  // rim. Only called when CanLock(); by default the stance rows. Real-time safe.
+  virtual void ComputeLockedConstraintRows(const Eigen::Matrix3d& R_CT,
+                                           ContactConstraintRows* rows) const {
+    ComputeConstraintRows(LegPhase::kStance, R_CT, rows);
+  }
 };
 
 }  // namespace skate
