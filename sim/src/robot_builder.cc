@@ -250,10 +250,8 @@ BuiltRobot BuildRobot(const RobotModel& model, const SimRobotDescription& robot,
       s.link = link;
       s.radius = p.radius;
       s.rolling_resistance = p.rolling_resistance;
-      if (p.kind == SkatePrimitive::Kind::kWheel) {
-        s.lock_torque = p.lock_torque;
-        s.lock_engage_time = p.lock_engage_time;
-      }
+      s.lock_torque = p.lock_torque;  // only a wheel has one (CheckPrimitive)
+      s.lock_engage_time = p.lock_engage_time;
       out.skate_links.push_back(s);
     }
   }

@@ -67,6 +67,12 @@ struct OnIncline {
     return sum / sim->num_legs();
   }
   double Speed() const { return sim->ground_truth().v_IB_I.dot(up_slope); }
+  // Runs `seconds` and returns the torso's mean acceleration down the slope over them, m/s².
+  double DownhillAcceleration(double seconds) {
+    const double v0 = Speed();
+    Run(seconds);
+    return -(Speed() - v0) / seconds;
+  }
   void Run(double seconds) {
     const auto steps = static_cast<int>(std::lround(seconds / sim->dt()));
     for (int k = 0; k < steps; ++k) sim->Step();
@@ -88,9 +94,7 @@ TEST(WheelLock, UnlockedWheelsRollDownTheIncline) {
   OnIncline r(t, /*lock=*/false);
   r.Run(0.5);
   const double x0 = r.Along();
-  const double v0 = r.Speed();
-  r.Run(1.0);
-  const double a = -(r.Speed() - v0) / 1.0;
+  const double a = r.DownhillAcceleration(1.0);
   Report("unlocked_moved_m", r.Along() - x0);
   Report("unlocked_acceleration_mps2", a);
   Report("unlocked_predicted_mps2", PredictedAcceleration(t, r.sim->total_mass(), 0.0));
@@ -125,9 +129,7 @@ TEST(WheelLock, AWeakLockSlipsAtItsBoundedTorque) {
   const test::TestRobot t = LockableRobot(0.3, 0.1);
   OnIncline r(t, /*lock=*/true);
   r.Run(0.5);
-  const double v0 = r.Speed();
-  r.Run(1.0);
-  const double a = -(r.Speed() - v0) / 1.0;
+  const double a = r.DownhillAcceleration(1.0);
   const double predicted = PredictedAcceleration(t, r.sim->total_mass(), 0.3);
   Report("weak_lock_acceleration_mps2", a);
   Report("weak_lock_predicted_mps2", predicted);

@@ -148,6 +148,15 @@ int RunGnuplot(const std::string& script, const std::string& log) {
   return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
 }
 
+// Writes `script` beside the PNG it draws (NAME.gp for NAME.png), removes a stale PNG and runs
+// gnuplot, its output appended to `log`.
+void DrawPlot(const std::string& png, const std::string& script, const std::string& log) {
+  const std::string path = fs::path(png).replace_extension(".gp").string();
+  std::ofstream(path) << script;
+  fs::remove(png);
+  RunGnuplot(path, log);
+}
+
 // Leg names from derived.csv's header (its <leg>_phase columns, in order).
 std::vector<std::string> LegsOf(const std::string& derived) {
   std::ifstream in(derived);
@@ -162,7 +171,6 @@ std::vector<std::string> LegsOf(const std::string& derived) {
   return legs;
 }
 
-// gnuplot's 1-based column of a derived.csv field (`leg` for a per-leg one).
 // x with `digits` decimals, or "n/a" when it was not measured (NaN).
 std::string Fixed(double x, int digits) {
   if (std::isnan(x)) return "n/a";
@@ -171,6 +179,7 @@ std::string Fixed(double x, int digits) {
   return text;
 }
 
+// gnuplot's 1-based column of a derived.csv field (`leg` for a per-leg one).
 int Col(const evaluation::logs::Field& field, const std::vector<std::string>& legs,
         const std::string& leg = "") {
   return evaluation::logs::ColumnNumber(evaluation::logs::derived::kLog, field, leg, {}, legs);
@@ -466,11 +475,9 @@ std::vector<std::string> WriteRegressReport(const RegressOptions& o,
     for (const bool fig5 : {true, false}) {
       const std::string name = (fig5 ? "fig5_" : "legs_x_") + g;
       const std::string png = fs::absolute(dir + "/plots/" + name + ".png").string();
-      const std::string script = dir + "/plots/" + name + ".gp";
-      std::ofstream(script) << (fig5 ? Fig5Script(g, derived, png, t0, t1)
-                                     : LegsScript(g, derived, png, t0, t1));
-      fs::remove(png);
-      RunGnuplot(script, log);
+      DrawPlot(png,
+               fig5 ? Fig5Script(g, derived, png, t0, t1) : LegsScript(g, derived, png, t0, t1),
+               log);
       plots.push_back(png);
     }
   }
@@ -494,10 +501,7 @@ std::vector<std::string> WriteRegressReport(const RegressOptions& o,
       << "plot '" << derived << "' every ::1 using 1:" << yaw_col
       << " with lines lw 2 title 'desired', '" << derived << "' every ::1 using 1:" << yaw_col + 1
       << " with lines title 'measured'\n";
-    const std::string script = dir + "/plots/" + name + ".gp";
-    std::ofstream(script) << s.str();
-    fs::remove(png);
-    RunGnuplot(script, log);
+    DrawPlot(png, s.str(), log);
     plots.push_back(png);
   }
   // The top view of every turning scenario's torso path with its fitted turning radius (a
@@ -549,10 +553,7 @@ std::vector<std::string> WriteRegressReport(const RegressOptions& o,
         << v + 1 << ")**2)) with lines title 'horizontal speed (truth)', '" << planned
         << "' every ::1 using 2:" << v_cmd << " with steps lw 2 title 'commanded forward'\n";
     }
-    const std::string script = dir + "/plots/" + name + ".gp";
-    std::ofstream(script) << s.str();
-    fs::remove(png);
-    RunGnuplot(script, log);
+    DrawPlot(png, s.str(), log);
     plots.push_back(png);
   }
   {
@@ -576,12 +577,7 @@ std::vector<std::string> WriteRegressReport(const RegressOptions& o,
       }
     }
     s << "\n";
-    if (any) {
-      const std::string script = dir + "/plots/path.gp";
-      std::ofstream(script) << s.str();
-      fs::remove(png);
-      RunGnuplot(script, log);
-    }
+    if (any) DrawPlot(png, s.str(), log);
     plots.push_back(png);
   }
   for (const std::string& png : plots) {
