@@ -268,13 +268,48 @@ double Simulator::LowestColliderZ() const {
   return lowest;
 }
 
-InitialState Simulator::NominalStance(double clearance, const Eigen::Vector2d& xy) const {
+InitialState Simulator::NominalStance(double clearance, const Eigen::Vector2d& xy,
+                                      double yaw) const {
   InitialState s;
   s.q = model_->NominalJointPositions();
+  const Eigen::Matrix3d R_yaw = Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix();
   double ground = 0.0;
-  Eigen::Vector3d n_I;
-  if (!TerrainBelow(xy, &ground, &n_I)) ground = 0.0;
-  s.p_IB_I = Eigen::Vector3d(xy.x(), xy.y(), ground + StandingBaseHeight(s.q) + clearance);
+  Eigen::Vector3d n_I = Eigen::Vector3d::UnitZ();
+  if (!TerrainBelow(xy, &ground, &n_I)) {
+    ground = 0.0;
+    n_I = Eigen::Vector3d::UnitZ();
+  }
+  // On a slope: when the base and every foot are above one tilted plane, the robot stands on
+  // it, its torso aligned with the plane (StandingBaseHeight along the normal), as a robot set
+  // down on a hillside does. Anywhere else (flat ground, a step, bumps) it stands level.
+  const double h = StandingBaseHeight(s.q) + clearance;
+  bool on_slope = n_I.z() < 1.0 - 1e-9;
+  if (on_slope) {
+    RobotData data = model_->MakeData();
+    model_->UpdateKinematics(Eigen::Isometry3d::Identity(), s.q, &data);
+    const Eigen::Vector3d p_ground_I(xy.x(), xy.y(), ground);
+    for (const RobotLeg& leg : model_->legs()) {
+      const Eigen::Vector3d p_BF_I = R_yaw * model_->FramePose(data, leg.foot_frame).translation();
+      double z = 0.0;
+      Eigen::Vector3d n = Eigen::Vector3d::Zero();
+      const Eigen::Vector2d foot_xy = xy + p_BF_I.head<2>();
+      // Within 1 mm and 1 mrad: the ray test's hit is single precision over its 2 km.
+      if (!TerrainBelow(foot_xy, &z, &n) || (n - n_I).norm() > 1e-3 ||
+          std::abs(n_I.dot(Eigen::Vector3d(foot_xy.x(), foot_xy.y(), z) - p_ground_I)) > 1e-3) {
+        on_slope = false;
+        break;
+      }
+    }
+  }
+  if (on_slope) {
+    const Eigen::Matrix3d R_tilt =
+        Eigen::Quaterniond::FromTwoVectors(Eigen::Vector3d::UnitZ(), n_I).toRotationMatrix();
+    s.q_IB = Eigen::Quaterniond(R_tilt * R_yaw);
+    s.p_IB_I = Eigen::Vector3d(xy.x(), xy.y(), ground) + h * n_I;
+  } else {
+    s.q_IB = Eigen::Quaterniond(R_yaw);
+    s.p_IB_I = Eigen::Vector3d(xy.x(), xy.y(), ground + h);
+  }
   return s;
 }
 

@@ -50,9 +50,15 @@ struct OnIncline {
     world.name = "incline";
     world.planes.push_back(MakeIncline(kAngle, 0.0, 0.0, 0.8));
     sim = std::make_unique<Simulator>(t.Description(), world, test::QuietOptions());
-    InitialState s = sim->NominalStance();
-    s.q_IB = Eigen::AngleAxisd(-kAngle, Eigen::Vector3d::UnitY());
-    s.p_IB_I = world.planes[0].n_I * s.p_IB_I.z();
+    // Set down on the slope (NominalStance): pitched with it, its base the standing height
+    // along the normal above the plane's point below.
+    const InitialState s = sim->NominalStance();
+    const InitialState level =
+        Simulator(t.Description(), WorldDescription::Flat(), test::QuietOptions()).NominalStance();
+    EXPECT_LT(s.q_IB.angularDistance(
+                  Eigen::Quaterniond(Eigen::AngleAxisd(-kAngle, Eigen::Vector3d::UnitY()))),
+              1e-3);
+    EXPECT_LT((s.p_IB_I - world.planes[0].n_I * level.p_IB_I.z()).norm(), 1e-3);
     sim->SetInitialState(s);
     sim->SetCommand(test::StanceCommand(sim->model()));
     for (int l = 0; l < sim->num_legs(); ++l) sim->SetWheelLock(l, lock);

@@ -118,6 +118,7 @@ class EkfEstimator final : public StateEstimator {
     data_ = model_->MakeData();
     Q_.setZero(model_->num_velocities());
     history_.setZero(3, kHistory);
+    initial_contacts_.setZero(3, model_->num_legs());
   }
 
   void Activate() override {
@@ -296,16 +297,40 @@ class EkfEstimator final : public StateEstimator {
     Eigen::Isometry3d X_IB = Eigen::Isometry3d::Identity();
     X_IB.linear() = sensors.imu.q_IB.normalized().toRotationMatrix();
     model_->UpdateKinematics(X_IB, sensors.q, &data_);
-    double lowest = 0.0;
-    for (int i = 0; i < model_->num_legs(); ++i) {
-      const ContactFrame cf =
-          skate_->ComputeContact(model_->FramePose(data_, model_->legs()[i].foot_frame),
-                                 X_IB.linear(), terrain_, LegPhase::kStance);
-      p_IWi_I_[i] = cf.p_IWi_I;
-      lowest = std::min(lowest, cf.p_IWi_I.z());
+    const int legs = model_->num_legs();
+    auto contacts = [&](const TerrainPlane& terrain) {
+      for (int i = 0; i < legs; ++i) {
+        p_IWi_I_[i] = skate_
+                          ->ComputeContact(model_->FramePose(data_, model_->legs()[i].foot_frame),
+                                           X_IB.linear(), terrain, LegPhase::kStance)
+                          .p_IWi_I;
+        initial_contacts_.col(i) = p_IWi_I_[i];
+      }
+    };
+    contacts(terrain_);
+    // Set down on a slope (every leg on the ground, their plane tilted more than 2°): the
+    // terrain starts as that plane, at the configured height below the base, and the contacts
+    // are found along its normal. Nearer level the configured flat terrain stands: sensor noise
+    // tilts a fit through four feet by a fraction of a degree.
+    TerrainPlane slope;
+    const bool on_slope = legs >= 3 &&
+                          FitPlane(initial_contacts_, Eigen::Vector3d::UnitZ(), &slope) &&
+                          slope.n_I.z() < std::cos(2.0 * M_PI / 180.0);
+    Eigen::Vector3d p_IB_I;
+    if (on_slope) {
+      contacts(slope);
+      FitPlane(initial_contacts_, Eigen::Vector3d::UnitZ(), &slope);
+      // The base above the plane's point at (0, 0): that point at initial_terrain_height.
+      const double base_z = initial_terrain_.offset - slope.offset / slope.n_I.z();
+      p_IB_I = Eigen::Vector3d(0.0, 0.0, base_z);
+      slope.offset += slope.n_I.z() * base_z;
+      terrain_ = slope;
+    } else {
+      double lowest = 0.0;
+      for (int i = 0; i < legs; ++i) lowest = std::min(lowest, p_IWi_I_[i].z());
+      p_IB_I = Eigen::Vector3d(0.0, 0.0, initial_terrain_.offset - lowest);
     }
-    const Eigen::Vector3d p_IB_I(0.0, 0.0, initial_terrain_.offset - lowest);
-    for (int i = 0; i < model_->num_legs(); ++i) p_IWi_I_[i] += p_IB_I;
+    for (int i = 0; i < legs; ++i) p_IWi_I_[i] += p_IB_I;
     ekf_.Reset(p_IB_I, sensors.imu.q_IB, p_IWi_I_);
     // The estimate starts at the AHRS attitude: from now on only its change is measured.
     R_imu_offset_ = ekf_.R_IB() * sensors.imu.q_IB.normalized().toRotationMatrix().transpose();
@@ -430,6 +455,7 @@ class EkfEstimator final : public StateEstimator {
   Eigen::Vector3d glide_I_[kMaxLegs];
   Eigen::Vector3d force_I_[kMaxLegs];
   Eigen::Matrix3Xd history_;
+  Eigen::Matrix3Xd initial_contacts_;  // 3 x legs, Initialize's contact points
   int history_count_{0}, history_next_{0};
   Eigen::Isometry3d X_IF_[kMaxLegs];
   // Wheel encoders.

@@ -120,9 +120,8 @@ std::unique_ptr<Simulation> LoadSimulation(const SimulationRequest& r) {
   s->simulator = std::make_unique<sim::Simulator>(
       sim::SimRobotDescription::FromConfig(s->config, s->robot.skate->Geometry()), s->world,
       s->options);
-  sim::InitialState initial = s->simulator->NominalStance(0.0);
-  initial.q_IB = Eigen::AngleAxisd(r.initial_yaw_deg * M_PI / 180.0, Eigen::Vector3d::UnitZ());
-  s->simulator->SetInitialState(initial);
+  s->simulator->SetInitialState(
+      s->simulator->NominalStance(0.0, Eigen::Vector2d::Zero(), r.initial_yaw_deg * M_PI / 180.0));
   return s;
 }
 

@@ -200,8 +200,11 @@ class Simulator {
   // The lowest point of the robot's colliders now, in I (m): from Bullet's own shapes (their
   // support points, margins included), independent of StandingBaseHeight's geometry.
   double LowestColliderZ() const;
-  // The nominal stance at (x, y), standing on the terrain there (clearance m above it).
-  InitialState NominalStance(double clearance = 0.0, const Eigen::Vector2d& xy = {0.0, 0.0}) const;
+  // The nominal stance at (x, y) heading `yaw` (rad about I's z), standing on the terrain there
+  // (clearance m above it): level, or on a slope (the base and every foot above one tilted
+  // plane) aligned with it, its height along the plane's normal.
+  InitialState NominalStance(double clearance = 0.0, const Eigen::Vector2d& xy = {0.0, 0.0},
+                             double yaw = 0.0) const;
   // The highest terrain surface below (x, y) (a vertical ray against the static world only):
   // false when there is none; else its height and normal.
   bool TerrainBelow(const Eigen::Vector2d& xy, double* z, Eigen::Vector3d* n_I) const;
