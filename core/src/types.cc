@@ -48,6 +48,7 @@ void JointCommand::SizeFor(int n) {
   qd_d = Eigen::VectorXd::Zero(n);
   kp = Eigen::VectorXd::Zero(n);
   kd = Eigen::VectorXd::Zero(n);
+  wheel_lock = 0;
 }
 
 void JointCommand::SetDamping(double damping_kd) {

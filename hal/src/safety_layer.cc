@@ -154,6 +154,7 @@ const JointCommand& SafetyLayer::Update(const SensorFrame& sensors, const JointC
       last_good_.qd_d = command->qd_d;
       last_good_.kp = command->kp;
       last_good_.kd = command->kd;
+      last_good_.wheel_lock = command->wheel_lock;
       last_good_.step = command->step;
       have_command_ = true;
       command_age_ = 0;
@@ -186,6 +187,9 @@ const JointCommand& SafetyLayer::Update(const SensorFrame& sensors, const JointC
   }
 
   out_.step = sensors.step;
+  // The wheel locks as last asked, in every state: damping, a timeout or an e-stop neither lets
+  // a parked robot roll away nor brakes a gliding one (JointCommand::SetDamping).
+  out_.wheel_lock = last_good_.wheel_lock;
   if (state_ != SafetyState::kSoftStart && state_ != SafetyState::kRunning) {
     for (int j = 0; j < n; ++j) Damp(j);
   } else {

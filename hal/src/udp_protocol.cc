@@ -90,7 +90,10 @@ void GetVector(const std::uint8_t* p, std::size_t* o, Eigen::VectorXd* v, int n)
 
 }  // namespace
 
-std::size_t CommandPayloadSize(int n) { return ModeBytes(n) + 5 * 8 * static_cast<std::size_t>(n); }
+// Modes, the five arrays, then the wheel-lock mask and 4 zero bytes (8-byte aligned).
+std::size_t CommandPayloadSize(int n) {
+  return ModeBytes(n) + 5 * 8 * static_cast<std::size_t>(n) + 8;
+}
 // time, q, qd, tau, IMU (quaternion, gyro, accelerometer), wheel-encoder mask and angles.
 std::size_t StatePayloadSize(int n) {
   return 8 + 3 * 8 * static_cast<std::size_t>(n) + 10 * 8 + 4 + 8 * kMaxLegs;
@@ -144,6 +147,8 @@ std::size_t EncodeCommand(Header h, const JointCommand& c, Buffer* out) {
   PutVector(p, &o, c.qd_d, n);
   PutVector(p, &o, c.kp, n);
   PutVector(p, &o, c.kd, n);
+  Put(p, &o, c.wheel_lock);
+  Put(p, &o, std::uint32_t{0});
   return Finish(h, out);
 }
 
@@ -219,6 +224,11 @@ DecodeError DecodeCommand(const std::uint8_t* data, const Header& h, JointComman
   GetVector(data, &o, &c->qd_d, n);
   GetVector(data, &o, &c->kp, n);
   GetVector(data, &o, &c->kd, n);
+  const auto wheel_lock = Get<std::uint32_t>(data, &o);
+  if ((wheel_lock >> kMaxLegs) != 0 || Get<std::uint32_t>(data, &o) != 0) {
+    return DecodeError::kBadPayload;  // no such leg, or a reserved byte set
+  }
+  c->wheel_lock = wheel_lock;
   c->step = h.step;
   return DecodeError::kOk;
 }

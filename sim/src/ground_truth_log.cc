@@ -47,6 +47,7 @@ void GroundTruthLog::AppendRow(const GroundTruth& gt, std::string* out) {
     }
     Append(glide, out);
     Append(claw, out);
+    Append(gt.wheel_lock[static_cast<Eigen::Index>(l)], out);
   }
   Append(gt.positive_work, out);
   Append(gt.terrain_z, out);

@@ -203,7 +203,6 @@ Simulator::Simulator(const SimRobotDescription& robot, const WorldDescription& w
                     : 1.0 - std::exp(-dt_ / drive.torque_time_constant);
   gt.wheel_q.setZero(model_->num_legs());
   gt.wheel_lock.setZero(model_->num_legs());
-  wheel_lock_requested_.assign(static_cast<size_t>(model_->num_legs()), false);
   sensor_truth_.q.setZero(n);
   sensor_truth_.tau.setZero(n);
 
@@ -429,12 +428,9 @@ void Simulator::SetCommand(const JointCommand& command) {
   c.qd_d = command.qd_d;
   c.kp = command.kp;
   c.kd = command.kd;
+  c.wheel_lock = command.wheel_lock;
   m.command_step[static_cast<size_t>(slot)] = ground_truth_.step;
   m.newest_command = slot;
-}
-
-void Simulator::SetWheelLock(int leg, bool locked) {
-  wheel_lock_requested_.at(static_cast<size_t>(leg)) = locked;
 }
 
 void Simulator::Step() {
@@ -499,12 +495,14 @@ void Simulator::Step() {
     mb.addLinkTorque(sl.link, ToBullet(Eigen::Vector3d(moment * a)));
   }
 
-  // Wheel locks: each lock's holding torque moves towards its bound (locked) or zero at the
-  // rate its engage time gives; its motor may apply at most that torque for this step, against
-  // the wheel's rotation only (target rate 0).
+  // Wheel locks, asked by the held command like the drives (the same bus latency): each lock's
+  // holding torque moves towards its bound (locked) or zero at the rate its engage time gives;
+  // its motor may apply at most that torque for this step, against the wheel's rotation only
+  // (target rate 0).
+  wheel_lock_requested_ = held->wheel_lock;
   for (internal::SkateLink& sl : m.robot.skate_links) {
     if (sl.lock == nullptr) continue;
-    const double target = wheel_lock_requested_[static_cast<size_t>(sl.leg)] ? 1.0 : 0.0;
+    const double target = ((wheel_lock_requested_ >> sl.leg) & 1u) != 0 ? 1.0 : 0.0;
     const double rate = dt_ / sl.lock_engage_time;
     sl.lock_level += std::clamp(target - sl.lock_level, -rate, rate);
     sl.lock->setMaxAppliedImpulse(btScalar(sl.lock_level * sl.lock_torque * dt_));

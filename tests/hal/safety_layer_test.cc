@@ -248,6 +248,31 @@ TEST(SafetyLayer, FaultDampsUntilCleared) {
   EXPECT_EQ(s.state(), SafetyState::kRunning);
 }
 
+TEST(SafetyLayer, WheelLocksPassAndStayAsLastAskedInEverySafeState) {
+  // A brake only resists: holding it through a timeout or an e-stop keeps a parked robot
+  // parked, and never engages one the host had let go.
+  SafetyLayer s(Limits(), NoRamp());
+  s.Activate();
+  EXPECT_EQ(s.Update(Sensors(0), nullptr).wheel_lock, 0u);  // none before the first command
+  JointCommand c = Torque(1.0);
+  c.wheel_lock = 0xAu;
+  EXPECT_EQ(s.Update(Sensors(1), &c).wheel_lock, 0xAu);
+  int k = 2;
+  for (; k < 100 && s.state() != SafetyState::kTimeout; ++k) s.Update(Sensors(k), nullptr);
+  ASSERT_EQ(s.state(), SafetyState::kTimeout);
+  const JointCommand& timed_out = s.Update(Sensors(k), nullptr);
+  EXPECT_TRUE(AllDamping(timed_out, 2.0));
+  EXPECT_EQ(timed_out.wheel_lock, 0xAu);
+  c.wheel_lock = 0x1u;
+  s.Update(Sensors(k + 1), &c);
+  s.EngageEStop();
+  const JointCommand& stopped = s.Update(Sensors(k + 2), &c);
+  EXPECT_TRUE(AllDamping(stopped, 2.0));
+  EXPECT_EQ(stopped.wheel_lock, 0x1u);
+  c.wheel_lock = 0x0u;  // let go during the e-stop: the host's word still counts
+  EXPECT_EQ(s.Update(Sensors(k + 3), &c).wheel_lock, 0x0u);
+}
+
 TEST(SafetyLayer, UpdateAllocatesNothing) {
   SafetyLayer s(Limits(), SafetyOptions{});
   s.Activate();

@@ -7,6 +7,8 @@
 #include <cstring>
 #include <limits>
 #include <random>
+#include <utility>
+#include <vector>
 
 #include "../support/allocation_counter.h"
 
@@ -45,6 +47,7 @@ JointCommand RandomCommand(std::mt19937_64* rng) {
     c.kp[j] = u(*rng);
     c.kd[j] = u(*rng);
   }
+  c.wheel_lock = static_cast<std::uint32_t>((*rng)() & ((1u << kMaxLegs) - 1u));
   return c;
 }
 
@@ -61,7 +64,7 @@ TEST(UdpProtocol, HeaderIsLittleEndianWithTheMagicFirst) {
   h.sequence = 0x01020304u;
   ASSERT_EQ(EncodeStateRequest(h, &b), kHeaderSize + kCrcSize);
   EXPECT_EQ(std::memcmp(b.data(), "SKHL", 4), 0);
-  EXPECT_EQ(b[4], 2);  // version 2 (wheel encoders in the state)
+  EXPECT_EQ(b[4], 3);  // version 3 (wheel locks in the command)
   EXPECT_EQ(b[5], 0);
   EXPECT_EQ(b[6], 1);  // type kStateRequest
   EXPECT_EQ(b[8], 0x04);
@@ -108,6 +111,36 @@ TEST(UdpProtocol, StateAndCommandRoundTripBitExact) {
                   BitEqual(co.qd_d[j], c.qd_d[j]) && BitEqual(co.kp[j], c.kp[j]) &&
                   BitEqual(co.kd[j], c.kd[j]));
     }
+    EXPECT_EQ(co.wheel_lock, c.wheel_lock);
+  }
+}
+
+TEST(UdpProtocol, ACommandLockingALegNoRobotHasIsABadPayload) {
+  // The wheel-lock mask has a bit per leg up to kMaxLegs, then 4 reserved zero bytes.
+  std::mt19937_64 rng(3);
+  Buffer b{};
+  JointCommand c = RandomCommand(&rng);
+  c.wheel_lock = 0x5u;
+  const std::size_t lock_offset = kHeaderSize + CommandPayloadSize(kJoints) - 8;
+  for (const auto& [offset, value] : std::vector<std::pair<std::size_t, std::uint8_t>>{
+           {lock_offset + 1, 0x01},     // bit 8: leg 8, beyond kMaxLegs
+           {lock_offset + 4, 0x01}}) {  // a reserved byte
+    ASSERT_EQ(EncodeCommand(Header{}, c, &b), PacketSize(MessageType::kCommand, kJoints));
+    Header h;
+    ASSERT_EQ(DecodeHeader(b.data(), PacketSize(MessageType::kCommand, kJoints), &h),
+              DecodeError::kOk);
+    JointCommand out;
+    out.SizeFor(kJoints);
+    ASSERT_EQ(DecodeCommand(b.data(), h, &out), DecodeError::kOk);
+    EXPECT_EQ(out.wheel_lock, 0x5u);
+    b[offset] = value;
+    // Re-seal the CRC so the payload check, not the CRC, refuses it.
+    std::size_t crc_at = kHeaderSize + CommandPayloadSize(kJoints);
+    const std::uint32_t crc = Crc32(b.data(), crc_at);
+    std::memcpy(b.data() + crc_at, &crc, 4);
+    ASSERT_EQ(DecodeHeader(b.data(), PacketSize(MessageType::kCommand, kJoints), &h),
+              DecodeError::kOk);
+    EXPECT_EQ(DecodeCommand(b.data(), h, &out), DecodeError::kBadPayload) << offset;
   }
 }
 
@@ -130,9 +163,9 @@ TEST(UdpProtocol, RejectsShortOversizedAndForeignDatagrams) {
   bad[0] ^= 0xFF;
   EXPECT_EQ(DecodeHeader(bad.data(), size, &h), DecodeError::kBadMagic);
   bad = b;
-  bad[4] = 1;  // the version before wheel encoders
+  bad[4] = 2;  // the version before wheel locks
   EXPECT_EQ(DecodeHeader(bad.data(), size, &h), DecodeError::kBadVersion);
-  bad[4] = 3;
+  bad[4] = 4;
   EXPECT_EQ(DecodeHeader(bad.data(), size, &h), DecodeError::kBadVersion);
 }
 

@@ -60,8 +60,13 @@ struct OnIncline {
               1e-3);
     EXPECT_LT((s.p_IB_I - world.planes[0].n_I * level.p_IB_I.z()).norm(), 1e-3);
     sim->SetInitialState(s);
-    sim->SetCommand(test::StanceCommand(sim->model()));
-    for (int l = 0; l < sim->num_legs(); ++l) sim->SetWheelLock(l, lock);
+    SetLocks(lock);
+  }
+  // The stance command, every leg's locks asked to engage (true) or let go.
+  void SetLocks(bool lock) {
+    JointCommand c = test::StanceCommand(sim->model());
+    c.wheel_lock = lock ? (1u << sim->num_legs()) - 1u : 0u;
+    sim->SetCommand(c);
   }
   // Where the wheels are up the slope (their axles' mean), m: the torso also sways on the
   // legs' PD, the wheels move only by rolling.
@@ -154,6 +159,8 @@ TEST(WheelLock, EngagingTakesTheDeclaredTime) {
     OnIncline r(t, /*lock=*/true);
     const double x0 = r.Along();
     double peak_speed = 0.0, peak_time = 0.0, previous = x0;
+    // The lock is asked by the command, which reaches the drives after the bus latency.
+    const double delay = test::QuietOptions().actuators.command_latency_steps * r.sim->dt();
     const double tolerance = 2.0 * r.sim->dt() / engage[k] * 2.0;  // N·m, a step either way
     const auto steps = static_cast<int>(std::lround((engage[k] + 2.0) / r.sim->dt()));
     for (int s = 1; s <= steps; ++s) {
@@ -161,10 +168,10 @@ TEST(WheelLock, EngagingTakesTheDeclaredTime) {
       const double x = r.Along(), speed = -(x - previous) / r.sim->dt();
       previous = x;
       if (speed > peak_speed) peak_speed = speed, peak_time = r.sim->time();
-      if (s == static_cast<int>(std::lround(0.5 * engage[k] / r.sim->dt()))) {
+      if (s == static_cast<int>(std::lround((0.5 * engage[k] + delay) / r.sim->dt()))) {
         EXPECT_NEAR(r.sim->ground_truth().wheel_lock[0], 1.0, tolerance);
       }
-      if (s == static_cast<int>(std::lround(engage[k] / r.sim->dt()))) {
+      if (s == static_cast<int>(std::lround((engage[k] + delay) / r.sim->dt()))) {
         EXPECT_NEAR(r.sim->ground_truth().wheel_lock[0], 2.0, tolerance);
       }
     }
@@ -179,8 +186,8 @@ TEST(WheelLock, EngagingTakesTheDeclaredTime) {
       EXPECT_LT(peak_time, 0.5 * engage[k]);
     }
     // Letting go takes as long: half-way it still holds 1 N·m, then the robot rolls.
-    for (int l = 0; l < r.sim->num_legs(); ++l) r.sim->SetWheelLock(l, false);
-    r.Run(0.5 * engage[k]);
+    r.SetLocks(false);
+    r.Run(0.5 * engage[k] + delay);
     EXPECT_NEAR(r.sim->ground_truth().wheel_lock[0], 1.0, tolerance);
     r.Run(0.5 * engage[k] + 1.0);
     EXPECT_EQ(r.sim->ground_truth().wheel_lock[0], 0.0);
@@ -197,13 +204,13 @@ TEST(WheelLock, ALockOnlyResistsItNeverDrives) {
   InitialState s = sim.NominalStance();
   s.v_IB_I = Eigen::Vector3d(0.5, 0.0, 0.0);
   sim.SetInitialState(s);
-  sim.SetCommand(test::StanceCommand(sim.model()));
+  JointCommand c = test::StanceCommand(sim.model());
+  sim.SetCommand(c);
   sim.Step();
   Eigen::VectorXd forward = sim.ground_truth().wheel_qd.cwiseSign();  // rolling forward
-  for (int l = 0; l < sim.num_legs(); ++l) {
-    ASSERT_NE(forward[l], 0.0);
-    sim.SetWheelLock(l, true);
-  }
+  for (int l = 0; l < sim.num_legs(); ++l) ASSERT_NE(forward[l], 0.0);
+  c.wheel_lock = (1u << sim.num_legs()) - 1u;
+  sim.SetCommand(c);
   double most_backward = 0.0;  // rad/s, the largest rate against the travel
   for (int k = 0; k < static_cast<int>(std::lround(2.0 / sim.dt())); ++k) {
     sim.Step();

@@ -198,7 +198,7 @@ TEST_F(ConfigTest, UnknownPluginClassNamesTheElementAndLine) {
     FAIL() << "expected a PluginError";
   } catch (const PluginError& e) {
     EXPECT_THAT(e.what(), HasSubstr("<planner> at " + path + ":16"));
-    EXPECT_THAT(e.what(), HasSubstr("skate::StandPlanner (skate::MotionPlanner v1)"));
+    EXPECT_THAT(e.what(), HasSubstr("skate::StandPlanner (skate::MotionPlanner v2)"));
   }
 }
 

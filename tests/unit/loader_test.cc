@@ -94,7 +94,7 @@ TEST(PluginLoader, MissingClassListsSearchPathAndFoundClasses) {
   EXPECT_THAT(msg, HasSubstr("/nonexistent/dir/*.so"));
   EXPECT_THAT(msg, HasSubstr("test::EchoEstimator (skate::StateEstimator v" +
                              std::to_string(StateEstimator::kInterfaceVersion) + ")"));
-  EXPECT_THAT(msg, HasSubstr("test::IdlePlanner (skate::MotionPlanner v1)"));
+  EXPECT_THAT(msg, HasSubstr("test::IdlePlanner (skate::MotionPlanner v2)"));
   // Unusable libraries in the directory are reported, not silently skipped.
   EXPECT_THAT(msg, HasSubstr("skipped:"));
 }

@@ -139,6 +139,10 @@ struct MotionPlan {
   Eigen::Quaterniond q_CB{Eigen::Quaterniond::Identity()};  // desired torso orientation in C
   Eigen::Vector3d w_IB_C{Eigen::Vector3d::Zero()};
   std::vector<LegReference> legs;
+  // Bit i: leg i's skate is to stand locked (a reconfigurable skate, SkateModel::CanLock): the
+  // controller asks its wheel locks to engage and, once they have had their engage time, stands
+  // it on the locked rows (a friction pyramid) in place of the rolling's triangle.
+  std::uint32_t wheel_lock{0};
 
   void SizeFor(int num_legs);
 };
@@ -158,9 +162,13 @@ struct JointCommand {
   Eigen::VectorXd qd_d;    // rad/s
   Eigen::VectorXd kp;      // N·m/rad
   Eigen::VectorXd kd;      // N·m·s/rad
+  // Bit i: leg i's wheel locks asked to engage (SkatePrimitive::lock_torque); clear: let go.
+  // A lock takes its lock_engage_time to engage or let go; a leg without a lock ignores it.
+  std::uint32_t wheel_lock{0};
 
   void SizeFor(int num_joints);
-  // Every joint in damping with gain kd: what the host sends when a plugin fails.
+  // Every joint in damping with gain kd: what the host sends when a plugin fails. The wheel
+  // locks stay as they were: a fault neither lets a parked robot roll nor brakes a gliding one.
   void SetDamping(double damping_kd);
 };
 

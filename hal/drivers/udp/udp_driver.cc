@@ -114,6 +114,7 @@ class UdpDriver final : public HardwareDriver {
     last_command_.qd_d = command.qd_d;
     last_command_.kp = command.kp;
     last_command_.kd = command.kd;
+    last_command_.wheel_lock = command.wheel_lock;
     last_command_.step = command.step;
     have_command_ = true;
     expected_step_ = command.step + 1;

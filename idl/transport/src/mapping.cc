@@ -163,6 +163,7 @@ bool ToDds(const JointCommand& in, msg::JointCommand* out) {
   internal::CopyIn(in.qd_d, &out->qd_d());
   internal::CopyIn(in.kp, &out->kp());
   internal::CopyIn(in.kd, &out->kd());
+  out->wheel_lock(in.wheel_lock);
   return true;
 }
 
@@ -176,7 +177,9 @@ bool FromDds(const msg::JointCommand& in, JointCommand* out) {
                   [](std::uint8_t m) { return m > msg::kJointModeDamping; })) {
     return false;
   }
+  if ((in.wheel_lock() >> kMaxLegs) != 0) return false;  // a lock on a leg no robot has
   out->step = in.step();
+  out->wheel_lock = in.wheel_lock();
   if (static_cast<int>(out->mode.size()) != n) out->mode.resize(static_cast<size_t>(n));
   std::transform(mode.begin(), mode.begin() + n, out->mode.begin(),
                  [](std::uint8_t m) { return static_cast<JointMode>(m); });

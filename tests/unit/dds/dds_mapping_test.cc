@@ -59,6 +59,7 @@ JointCommand MakeCommand() {
     c.kp[j] = 80 + j;
     c.kd[j] = 2.5;
   }
+  c.wheel_lock = 0x9u;  // legs 0 and 3
   return c;
 }
 
@@ -133,9 +134,13 @@ TEST(DdsMapping, JointCommandModesAndBounds) {
   EXPECT_TRUE(SameBits(out.qd_d, in.qd_d));
   EXPECT_TRUE(SameBits(out.kp, in.kp));
   EXPECT_TRUE(SameBits(out.kd, in.kd));
+  EXPECT_EQ(out.wheel_lock, 0x9u);
 
   msg::JointCommand bad = sample;
   bad.mode()[4] = 4;  // no such mode: refused, not passed on
+  EXPECT_FALSE(FromDds(bad, &out));
+  bad = sample;
+  bad.wheel_lock(1u << msg::kMaxLegs);  // a lock on a leg no sample can carry
   EXPECT_FALSE(FromDds(bad, &out));
   bad = sample;
   bad.mode()[kJoints] = 9;  // beyond num_joints: ignored

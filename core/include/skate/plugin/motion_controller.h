@@ -9,7 +9,9 @@ namespace skate {
 class SKATE_API MotionController : public Plugin {
  public:
   static constexpr const char* kInterfaceName = "skate::MotionController";
-  static constexpr unsigned kInterfaceVersion = 1;
+  // 2: MotionPlan::wheel_lock, JointCommand::wheel_lock (a plugin built against 1 lays both out
+  // differently).
+  static constexpr unsigned kInterfaceVersion = 2;
   ~MotionController() override;
 
   // Real-time: no allocation, no exceptions.

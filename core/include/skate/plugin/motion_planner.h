@@ -9,7 +9,8 @@ namespace skate {
 class SKATE_API MotionPlanner : public Plugin {
  public:
   static constexpr const char* kInterfaceName = "skate::MotionPlanner";
-  static constexpr unsigned kInterfaceVersion = 1;
+  // 2: MotionPlan::wheel_lock (a plugin built against 1 lays MotionPlan out differently).
+  static constexpr unsigned kInterfaceVersion = 2;
   ~MotionPlanner() override;
 
   // Real-time: no allocation, no exceptions.

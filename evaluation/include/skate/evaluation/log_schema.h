@@ -71,13 +71,15 @@ inline constexpr Field kWheelQd{"wheel_qd", Shape::kScalar, Repeat::kPerLeg};  /
 // Normal force on the rolling / gliding parts (wheel, blade, foot sphere) and on the claws.
 inline constexpr Field kGlideFn{"glide_fn", Shape::kScalar, Repeat::kPerLeg};
 inline constexpr Field kClawFn{"claw_fn", Shape::kScalar, Repeat::kPerLeg};
+// The holding torque of the leg's wheel locks now (N·m; 0 released or none).
+inline constexpr Field kWheelLock{"wheel_lock", Shape::kScalar, Repeat::kPerLeg};
 inline constexpr Field kPositiveWork{"positive_work"};  // Σ max(τ q̇, 0) dt so far, J
 inline constexpr Field kTerrainZ{"terrain_z"};          // terrain height below the base, m
 inline constexpr Field kN_Terrain_I{"n_terrain_I", Shape::kVector3};
 inline constexpr Field kFields[] = {
-    kStep,   kTime,        kP_IB_I,  kQ_IB,   kV_IB_I,       kW_IB_I,     kP_ICom_I,
-    kL_I,    kF_Contact_I, kQ,       kQd,     kTauCommanded, kTauApplied, kContact,
-    kF_Wi_I, kWheelQd,     kGlideFn, kClawFn, kPositiveWork, kTerrainZ,   kN_Terrain_I};
+    kStep,        kTime,   kP_IB_I,    kQ_IB,         kV_IB_I,     kW_IB_I,     kP_ICom_I, kL_I,
+    kF_Contact_I, kQ,      kQd,        kTauCommanded, kTauApplied, kContact,    kF_Wi_I,   kWheelQd,
+    kGlideFn,     kClawFn, kWheelLock, kPositiveWork, kTerrainZ,   kN_Terrain_I};
 inline constexpr LogFile kLog{"ground_truth.csv", kFields};
 }  // namespace ground_truth
 

@@ -64,8 +64,8 @@ struct DriverHealth {
 class HardwareDriver : public Plugin {
  public:
   static constexpr const char* kInterfaceName = "skate::hal::HardwareDriver";
-  // 2: MotorsOff.
-  static constexpr unsigned kInterfaceVersion = 2;
+  // 2: MotorsOff. 3: JointCommand::wheel_lock (JointCommand laid out differently).
+  static constexpr unsigned kInterfaceVersion = 3;
   ~HardwareDriver() override = default;
 
   // The plugin lifecycle's Configure, with the defaults of DriverContext (lockstep).

@@ -21,7 +21,8 @@ namespace skate::hal::udp {
 
 inline constexpr std::uint32_t kMagic = 0x4c484b53u;  // bytes "SKHL" on the wire
 // 2: the state carries the passive-wheel encoders (a mask and kMaxLegs angles).
-inline constexpr std::uint16_t kVersion = 2;
+// 3: the command carries the wheel locks (a mask and 4 zero bytes).
+inline constexpr std::uint16_t kVersion = 3;
 using skate::kMaxJoints;  // skate/capacities.h
 using skate::kMaxLegs;
 inline constexpr std::size_t kHeaderSize = 32;

@@ -15,7 +15,8 @@
 // It is a brake on the axle, Coulomb friction between wheel and foot: a velocity constraint to
 // zero rate whose impulse per step is bounded by the holding torque times dt, so it only ever
 // resists the rotation, never drives it, and slips beyond its bound; its holding torque rises
-// linearly from zero to the bound over lock_engage_time once asked (SetWheelLock) and falls
+// linearly from zero to the bound over lock_engage_time once asked (JointCommand::wheel_lock,
+// through the drives' bus latency like the rest of the command) and falls
 // as fast when let go. Its reaction acts on the foot, inside the robot.
 //
 // Model/Data split: the robot description is fixed at construction, every per-step buffer is
@@ -152,7 +153,7 @@ struct GroundTruth {
   // nothing about rolling), rad/s; 0 if none.
   Eigen::VectorXd wheel_qd;
   // Per leg, the holding torque its wheel locks may apply now (the largest of its wheels), N·m:
-  // 0 released or no lock, the skate's lock_torque once engaged (SetWheelLock).
+  // 0 released or no lock, the skate's lock_torque once engaged (JointCommand::wheel_lock).
   Eigen::VectorXd wheel_lock;
   std::vector<LegGroundTruth> legs;
   // Every contact force on the robot (skates and any other link), N.
@@ -212,19 +213,14 @@ class Simulator {
   // Only before the first Step(); throws std::logic_error afterwards.
   void SetInitialState(const InitialState& state);
   // Held until the next call (zero-order hold); sizes must match num_joints(), else
-  // std::invalid_argument.
+  // std::invalid_argument. Its wheel_lock bits ask leg i's wheel locks to engage or let go:
+  // each one's holding torque then moves linearly to its bound or to zero over the skate's
+  // lock_engage_time (SkatePrimitive::lock_torque); a leg without a lock ignores its bit.
   void SetCommand(const JointCommand& command);
   // One physics step of dt().
   void Step();
-  // Asks leg `leg`'s wheel locks to engage (true) or let go: each one's holding torque then
-  // moves linearly to its bound or to zero over the skate's lock_engage_time
-  // (SkatePrimitive::lock_torque). A leg without a lock ignores it; an unknown leg is
-  // std::out_of_range. Real-time safe.
-  void SetWheelLock(int leg, bool locked);
-  // Whether leg `leg` is asked to lock (SetWheelLock).
-  bool wheel_lock_requested(int leg) const {
-    return wheel_lock_requested_.at(static_cast<size_t>(leg));
-  }
+  // Whether the command the drives hold now asks leg `leg`'s wheel locks to engage.
+  bool wheel_lock_requested(int leg) const { return ((wheel_lock_requested_ >> leg) & 1u) != 0; }
 
   // What the robot's sensors read now (skate/sim/sensor_model.h: noisy, biased, quantised,
   // `latency_steps` old); `control_step` is the lockstep step k. `frame` should be sized for
@@ -261,7 +257,7 @@ class Simulator {
   VelocityMonitor velocity_monitor_;
   std::int64_t non_finite_commands_{0};
   bool started_{false};
-  std::vector<bool> wheel_lock_requested_;  // per leg
+  std::uint32_t wheel_lock_requested_{0};  // bit i: leg i, as the held command asks
 
   std::unique_ptr<SensorModel> sensors_;
   SensorTruth sensor_truth_;  // workspace
