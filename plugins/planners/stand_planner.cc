@@ -1,5 +1,7 @@
 // skate::StandPlanner — holds the nominal stance: torso at the nominal height above the
 // terrain, level, where it was when activated; every leg in stance at its nominal contact point.
+// With `lock_wheels` (a skate whose wheels lock, SkateModel::CanLock) it parks: every leg's
+// wheel locks asked to engage, so the robot holds on a slope its rolling wheels would run down.
 
 #include <Eigen/Core>
 
@@ -21,6 +23,13 @@ class StandPlanner final : public MotionPlanner {
     double lowest = 0.0;
     for (const Eigen::Vector3d& p : nominal_p_BWi_) lowest = std::min(lowest, p.z());
     height_ = context.params->GetDouble("height", -lowest, 0.05, 3.0, "m");
+    if (context.params->GetBool("lock_wheels", false)) {
+      if (!context.skate->CanLock()) {
+        context.params->Fail("lock_wheels",
+                             "the skate has no wheel lock (a wheel skate's lock_torque > 0)");
+      }
+      wheel_lock_ = (1u << model.num_legs()) - 1u;
+    }
   }
   void Activate() override { anchored_ = false; }
 
@@ -39,6 +48,7 @@ class StandPlanner final : public MotionPlanner {
     plan->a_IB_C.setZero();
     plan->q_CB.setIdentity();
     plan->w_IB_C.setZero();
+    plan->wheel_lock = wheel_lock_;
     for (size_t i = 0; i < plan->legs.size(); ++i) {
       LegReference& leg = plan->legs[i];
       leg.phase = LegPhase::kStance;
@@ -53,6 +63,7 @@ class StandPlanner final : public MotionPlanner {
   std::vector<Eigen::Vector3d> nominal_p_BWi_;
   double height_{0.5};
   bool anchored_{false};
+  std::uint32_t wheel_lock_{0};  // bit i: leg i's wheels locked
   Eigen::Vector3d anchor_p_IB_C_{Eigen::Vector3d::Zero()};
 };
 

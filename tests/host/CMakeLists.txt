@@ -22,3 +22,11 @@ foreach(part host hal)
                    ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR}/test_plugins ${domain} ${part})
   set_tests_properties(host.lifecycle.${part} PROPERTIES LABELS integration TIMEOUT 300)
 endforeach()
+
+# The wheel lock through the whole stack: parked on the 10° incline in process, over DDS and
+# through the HAL's UDP path (the same run bit for bit), and rolling away without the lock.
+skate_test_domains(domain 2)
+add_test(NAME host.park_on_incline
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/park_on_incline.sh ${PROJECT_BINARY_DIR}/bin
+                 ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR}/report/park_on_incline ${domain})
+set_tests_properties(host.park_on_incline PROPERTIES LABELS integration TIMEOUT 240)

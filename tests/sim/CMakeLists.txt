@@ -54,3 +54,7 @@ add_dependencies(step_turn_config_test skate_skates skate_estimators skate_plann
 skate_add_test(wheel_lock_test LABEL integration TIMEOUT 120
   SOURCES wheel_lock_test.cc LIBS skate::sim_physics)
 add_dependencies(wheel_lock_test skate_skates)
+skate_add_test(locked_stance_test LABEL unit
+  SOURCES locked_stance_test.cc ../support/allocation_counter.cc LIBS skate::sim_physics)
+add_dependencies(locked_stance_test skate_skates skate_estimators skate_planners skate_controllers
+                 skate_ekf skate_skating_planner skate_vmc)

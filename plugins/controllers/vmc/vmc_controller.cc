@@ -2,6 +2,11 @@
 // contact-force QP (eq. 2), the glide-direction spring-damper (eq. 3) and the Jacobian-transpose
 // torque map with the gravity of every body (eq. 4); swing legs track joint references from
 // damped-least-squares IK. All in the control frame C; real-time safe after Configure.
+// A leg whose skate the plan asks locked (MotionPlan::wheel_lock) stands like a foot once its
+// locks have had their engage time: the QP gives its whole force inside the locked rows (a
+// friction pyramid); until then, and from the moment it is let go, it rolls.
+
+#include <algorithm>
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
@@ -12,6 +17,7 @@
 #include "skate/plugin/motion_controller.h"
 #include "skate/plugin/plugin_abi.h"
 #include "skate/plugin/skate_model.h"
+#include "skate/plugin/wheel_lock_tracker.h"
 #include "virtual_model.h"
 
 namespace skate::plugins::vmc {
@@ -94,9 +100,13 @@ class VmcController final : public MotionController {
     tau_.setZero(model_->num_joints());
     // A skate splits each contact force: glide component from eq. (3), the rest from the QP.
     splits_glide_ = skate_->GlidesIn(LegPhase::kStance);
+    locks_.Configure(*skate_, model_->num_legs());
   }
 
-  void Activate() override { virtual_model_.Reset(); }
+  void Activate() override {
+    virtual_model_.Reset();
+    locks_.Reset();
+  }
 
   UpdateStatus Update(const RobotState& state, const MotionPlan& plan,
                       JointCommand* command) noexcept override {
@@ -125,6 +135,10 @@ class VmcController final : public MotionController {
     // pushing claw can: the QP of eq. (2) distributes the desired wrench less the pushes' moments,
     // so their yaw and pitch moments are balanced by the other legs instead of disturbing the
     // torso. (A push's force along the glide is the propulsion; the virtual model asks for none.)
+    if (!locks_.Update(state.time, plan.wheel_lock)) {
+      return UpdateStatus::Fault("the plan asks to lock a skate that has no wheel lock");
+    }
+    command->wheel_lock = plan.wheel_lock;
     distribution_.Clear();
     int num_contacts = 0;
     Eigen::Vector3d t_push_C = Eigen::Vector3d::Zero();
@@ -133,19 +147,25 @@ class VmcController final : public MotionController {
       const LegReference& leg_ref = plan.legs[i];
       contact_of_leg_[i] = -1;
       lambda_m_[i] = 0.0;
+      // On its engaged locks (WheelLockTracker): a foot, not a rolling skate.
+      locked_[i] = locks_.locked(i) && phase == LegPhase::kStance;
       if (phase == LegPhase::kSwing) continue;
       const RobotLeg& leg = model.legs()[i];
       const Eigen::Isometry3d X_IF = model.FramePose(data_, leg.foot_frame);
       const ContactFrame cf = skate_->ComputeContact(X_IF, R_IB, state.terrain, phase);
       p_IWi_I_[i] = cf.p_IWi_I;
       R_CT_[i] = R_CI * cf.R_IT;
-      skate_->ComputeConstraintRows(phase, R_CT_[i], &rows_[i]);
+      if (locked_[i]) {
+        skate_->ComputeLockedConstraintRows(R_CT_[i], &rows_[i]);
+      } else {
+        skate_->ComputeConstraintRows(phase, R_CT_[i], &rows_[i]);
+      }
       const Eigen::Vector3d p_BWi_C = R_CI * (cf.p_IWi_I - state.p_IB_I);
       if (!distribution_.AddContact(p_BWi_C, rows_[i])) {
         return UpdateStatus::Fault("too many contacts for the contact-force QP");
       }
       contact_of_leg_[i] = num_contacts++;
-      if (!splits_glide_) continue;
+      if (!splits_glide_ || locked_[i]) continue;
       model.LegJacobian(data_, i, p_IWi_I_[i], &J_leg_I_[i]);
       const Eigen::Vector3d s_C = R_CT_[i].col(0);
       Eigen::Vector3d v_BWi_I = state.w_IB_I.cross(p_IWi_I_[i] - state.p_IB_I);
@@ -175,7 +195,7 @@ class VmcController final : public MotionController {
         continue;
       }
       Eigen::Vector3d lambda_C = distribution_.force(contact_of_leg_[i]);
-      if (!splits_glide_) {
+      if (!splits_glide_ || locked_[i]) {  // the QP's force, whole
         model.LegJacobian(data_, i, p_IWi_I_[i], &J_leg_I_[i]);
       } else {  // the glide split of eq. (3); the loop above kept the contact's Jacobian
         const Eigen::Vector3d s_C = R_CT_[i].col(0);
@@ -263,6 +283,8 @@ class VmcController final : public MotionController {
   double kp_push_{1500.0}, kd_push_{80.0};
   double kp_swing_{150.0}, kd_swing_{4.0};
   bool splits_glide_{true};
+  WheelLockTracker locks_;
+  bool locked_[kMaxLegs] = {};  // standing on the locked rows this tick
 };
 
 }  // namespace skate::plugins::vmc

@@ -18,6 +18,7 @@
 #include "skate/plugin/plugin_abi.h"
 #include "skate/plugin/skate_model.h"
 #include "skate/plugin/state_estimator.h"
+#include "skate/plugin/wheel_lock_tracker.h"
 
 namespace skate::plugins::ekf {
 
@@ -119,10 +120,12 @@ class EkfEstimator final : public StateEstimator {
     Q_.setZero(model_->num_velocities());
     history_.setZero(3, kHistory);
     initial_contacts_.setZero(3, model_->num_legs());
+    locks_.Configure(*skate_, model_->num_legs());
   }
 
   void Activate() override {
     initialized_ = false;
+    locks_.Reset();
     history_count_ = history_next_ = 0;
     terrain_ = initial_terrain_;
     for (bool& c : contact_) c = false;
@@ -143,6 +146,9 @@ class EkfEstimator final : public StateEstimator {
       return UpdateStatus::Fault("non-finite sensor values");
     }
     if (!initialized_) Initialize(sensors);
+    // A leg on its engaged wheel locks stands like a foot; a plan that asks to lock a skate
+    // without a lock is the controller's fault to report: here the legs roll on.
+    if (!locks_.Update(sensors.time, plan.wheel_lock)) locks_.Update(sensors.time, 0u);
     const double dt = sensors.time > last_time_ ? sensors.time - last_time_ : dt_default_;
     last_time_ = sensors.time;
 
@@ -192,7 +198,7 @@ class EkfEstimator final : public StateEstimator {
       // The claw touching down or lifting: the contact moves to another point of the foot.
       claw_changed_[i] = claw_geometry_ && claw_down != claw_down_[i];
       claw_down_[i] = claw_down;
-      glide_I_[i] = on_skates_ && !claw_bitten ? s_I : Eigen::Vector3d::Zero();
+      glide_I_[i] = on_skates_ && !claw_bitten && !locks_.locked(i) ? s_I : Eigen::Vector3d::Zero();
       contact_now_[i] =
           !planned_swing && (contact_[i] ? normal > contact_off_ : normal > contact_on_);
     }
@@ -456,6 +462,7 @@ class EkfEstimator final : public StateEstimator {
   Eigen::Vector3d force_I_[kMaxLegs];
   Eigen::Matrix3Xd history_;
   Eigen::Matrix3Xd initial_contacts_;  // 3 x legs, Initialize's contact points
+  WheelLockTracker locks_;
   int history_count_{0}, history_next_{0};
   Eigen::Isometry3d X_IF_[kMaxLegs];
   // Wheel encoders.

@@ -44,6 +44,15 @@ class WalkingPlanner final : public MotionPlanner {
     max_accel_ = p.GetDouble("max_acceleration", 0.5, 0.01, 10.0, "m/s²");
     max_speed_ = p.GetDouble("max_speed", 0.6, 0.0, 3.0, "m/s");
     margin_ = p.GetDouble("support_margin", 0.03, 0.0, 0.2, "m");
+    // Walking on a reconfigurable skate: every leg's wheel locks engaged, so each skate stands
+    // like a foot (refused on a skate without a lock).
+    wheel_lock_ = 0;
+    if (p.GetBool("lock_wheels", false)) {
+      if (!skate_->CanLock()) {
+        p.Fail("lock_wheels", "the skate has no wheel lock (a wheel skate's lock_torque > 0)");
+      }
+      wheel_lock_ = (1u << model.num_legs()) - 1u;
+    }
     const std::vector<Eigen::Vector3d> nominal = NominalContactPoints(model, *skate_);
     double lowest = 0.0;
     for (int i = 0; i < 4; ++i) {
@@ -132,6 +141,7 @@ class WalkingPlanner final : public MotionPlanner {
     R_IBd.col(2) = n_I;
     plan->q_CB = Eigen::Quaterniond(R_CI * R_IBd);
     plan->w_IB_C.setZero();
+    plan->wheel_lock = wheel_lock_;
 
     // Legs: stance legs where their feet are, swing legs along their quintics.
     for (int i = 0; i < 4; ++i) {
@@ -333,6 +343,7 @@ class WalkingPlanner final : public MotionPlanner {
   RobotData data_;
   double dt_{0.0025};
   bool trot_{true};
+  std::uint32_t wheel_lock_{0};  // bit i: leg i's wheels locked (lock_wheels)
   double swing_{0.3}, stance_{0.04}, swing_height_{0.08}, max_step_{0.25}, feedback_{0.1};
   double max_accel_{0.5}, max_speed_{0.6}, margin_{0.03}, height_{0.5};
   Eigen::Vector3d com_offset_{Eigen::Vector3d::Zero()};
