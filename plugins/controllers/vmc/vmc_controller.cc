@@ -130,15 +130,16 @@ class VmcController final : public MotionController {
     virtual_model_.ComputeWrench(torso, ref, R_CI * f_gravity_I, R_CI * tau_gravity_B_I, &f_d_C,
                                  &t_d_C);
 
+    if (!locks_.Update(state.time, plan.wheel_lock)) {
+      return UpdateStatus::Fault("the plan asks to lock a skate that has no wheel lock");
+    }
+    command->wheel_lock = plan.wheel_lock;
+
     // Eq. (3) first: along each contact's glide direction s, a spring-damper on the contact
     // point relative to B. A rolling skate cannot pass it to the ground (it moves the leg), but a
     // pushing claw can: the QP of eq. (2) distributes the desired wrench less the pushes' moments,
     // so their yaw and pitch moments are balanced by the other legs instead of disturbing the
     // torso. (A push's force along the glide is the propulsion; the virtual model asks for none.)
-    if (!locks_.Update(state.time, plan.wheel_lock)) {
-      return UpdateStatus::Fault("the plan asks to lock a skate that has no wheel lock");
-    }
-    command->wheel_lock = plan.wheel_lock;
     distribution_.Clear();
     int num_contacts = 0;
     Eigen::Vector3d t_push_C = Eigen::Vector3d::Zero();

@@ -16,13 +16,13 @@ namespace skate {
 
 class WheelLockTracker {
  public:
-  // Configure time: which legs can lock (every one of a skate that CanLock) and the slowest
-  // lock's engage time.
+  // Configure time: which legs can lock (every one of a skate that CanLock; num_legs ≤
+  // kMaxLegs) and the slowest lock's engage time.
   void Configure(const SkateModel& skate, int num_legs) {
     lockable_ = 0;
     engage_time_ = 0.0;
     if (skate.CanLock()) {
-      lockable_ = num_legs >= 32 ? ~0u : (1u << num_legs) - 1u;
+      lockable_ = (1u << std::clamp(num_legs, 0, kMaxLegs)) - 1u;
       for (const SkatePrimitive& p : skate.Geometry().primitives) {
         if (p.lock_torque > 0.0) engage_time_ = std::max(engage_time_, p.lock_engage_time);
       }
