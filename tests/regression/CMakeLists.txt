@@ -106,3 +106,10 @@ add_test(NAME regression.regress_index
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/regress_index.sh $<TARGET_FILE:skate>
                  ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR}/report/regress_index)
 set_tests_properties(regression.regress_index PROPERTIES LABELS regression TIMEOUT 300)
+
+# Walking on locked skates: the wheel robot with a lock, the trot planner with lock_wheels, the
+# EKF taking a touchdown only once the foot has stopped; seeds 1-5 walk, by force alone it falls.
+add_test(NAME regression.walk_on_locked_wheels
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/walk_on_locked_wheels.sh $<TARGET_FILE:skate>
+                 ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR}/report/walk_on_locked_wheels)
+set_tests_properties(regression.walk_on_locked_wheels PROPERTIES LABELS regression TIMEOUT 300)

@@ -167,5 +167,22 @@ TEST(LockedStance, PlannersLockOnlyASkateThatLocks) {
   }
 }
 
+TEST(LockedStance, TheEkfsSettleTimeNeedsItsSpeed) {
+  // contact_settle_time times a foot at rest (contact_speed_max): alone it is refused.
+  const std::string config = sim::test::WriteConfigVariant(
+      "locked_stance_settle_alone", "anymal_b_wheels",
+      {{"<estimator class=\"skate::EkfEstimator\">",
+        "<estimator class=\"skate::EkfEstimator\"><param name=\"contact_settle_time\" "
+        "value=\"0.01\"/>"}});
+  PluginLoader loader({SKATE_PLUGIN_BUILD_DIR});
+  try {
+    ConfigureRobot(LoadRobotConfig(config), loader, RobotParts::kAll);
+    ADD_FAILURE() << "contact_settle_time without contact_speed_max was accepted";
+  } catch (const ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("contact_speed_max"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find(config + ":"), std::string::npos) << e.what();
+  }
+}
+
 }  // namespace
 }  // namespace skate

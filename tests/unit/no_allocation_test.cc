@@ -140,8 +140,9 @@ class FeedbackRobotLink final : public runtime::RobotLink {
 // scenario script that starts skating at 0.25 s.
 // `ros2`: with the host's ROS 2 state publisher on the loop (its Observe runs every tick; its
 // own thread, which allocates to publish, is not the loop's and is not counted).
+// `skates`: the gait pushes (a skating gait); walking only swings.
 void CheckControlLoopAllocatesNothing(const std::string& config_file, JointMode stance_mode,
-                                      bool ros2 = false) {
+                                      bool ros2 = false, bool skates = true) {
   const RobotConfig config = LoadRobotConfig(config_file);
   PluginLoader loader({SKATE_PLUGIN_BUILD_DIR});
   ConfiguredRobot robot = ConfigureRobot(config, loader, RobotParts::kAll);
@@ -223,7 +224,7 @@ void CheckControlLoopAllocatesNothing(const std::string& config_file, JointMode 
         saw_swing = saw_swing || phase == LegPhase::kSwing;
       }
     }
-    EXPECT_TRUE(saw_swing && saw_push) << "the gait never pushed or swung";
+    EXPECT_TRUE(saw_swing && (saw_push || !skates)) << "the gait never pushed or swung";
   }
 }
 
@@ -259,6 +260,35 @@ TEST(NoAllocation, ControlLoopSkatingStackAdaptedToANewRobot) {
   const std::string config = std::string(SKATE_BINARY_DIR) + "/no_allocation_adapted.xml";
   std::ofstream(config) << text;
   CheckControlLoopAllocatesNothing(config, JointMode::kTorque);
+}
+
+// Walking on locked skates: the wheel robot with a lock, the walking planner asking every lock,
+// the VMC on the locked rows, the EKF's settled touchdowns (contact_speed_max).
+TEST(NoAllocation, ControlLoopWalkingOnLockedWheels) {
+  std::ifstream in(std::string(SKATE_SOURCE_DIR) + "/configs/robots/anymal_b_wheels.xml");
+  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  auto replace = [&](const std::string& from, const std::string& to) {
+    const size_t at = text.find(from);
+    ASSERT_NE(at, std::string::npos) << from;
+    text.replace(at, from.size(), to);
+  };
+  replace("file=\"anymal_b.urdf\"",
+          "file=\"" + std::string(SKATE_SOURCE_DIR) + "/configs/robots/anymal_b.urdf\"");
+  replace("<param name=\"radius\" value=\"0.04\"/>",
+          "<param name=\"radius\" value=\"0.04\"/><param name=\"lock_torque\" value=\"2\"/>");
+  replace("<estimator class=\"skate::EkfEstimator\">",
+          "<estimator class=\"skate::EkfEstimator\"><param name=\"contact_speed_max\" "
+          "value=\"0.05\"/><param name=\"contact_settle_time\" value=\"0.01\"/>");
+  const size_t from = text.find("<planner class=\"skate::SkatingPlanner\">");
+  const size_t to = text.find("</planner>");
+  ASSERT_NE(from, std::string::npos);
+  ASSERT_NE(to, std::string::npos);
+  text.replace(from, to + std::string("</planner>").size() - from,
+               "<planner class=\"skate::WalkingPlanner\"><param name=\"lock_wheels\" "
+               "value=\"true\"/></planner>");
+  const std::string config = std::string(SKATE_BINARY_DIR) + "/no_allocation_locked_walk.xml";
+  std::ofstream(config) << text;
+  CheckControlLoopAllocatesNothing(config, JointMode::kTorque, false, /*skates=*/false);
 }
 
 TEST(NoAllocation, ControlLoopIceStack) {

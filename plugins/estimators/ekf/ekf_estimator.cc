@@ -48,6 +48,16 @@ class EkfEstimator final : public StateEstimator {
     ekf_.Configure(model_->num_legs(), noise, Eigen::Vector3d(0, 0, -gravity_));
     contact_on_ = p.GetDouble("contact_force_on", 40.0, 0.0, 1e4, "N");
     contact_off_ = p.GetDouble("contact_force_off", 20.0, 0.0, 1e4, "N");
+    // A touchdown taken only once the foot has stopped (0: off, the force alone): its contact
+    // point at rest along the terrain normal (below contact_speed_max) while loaded, for
+    // contact_settle_time. A leg the plan puts in stance before it lands carries its commanded
+    // force in the air, and a contact taken there starts above the ground (walking on locked
+    // wheels, whose swing ends a few millimetres up: every such touchdown raised the estimate).
+    contact_speed_max_ = p.GetDouble("contact_speed_max", 0.0, 0.0, 10.0, "m/s");
+    contact_settle_time_ = p.GetDouble("contact_settle_time", 0.0, 0.0, 1.0, "s");
+    if (contact_speed_max_ == 0.0 && p.Has("contact_settle_time")) {
+      p.Fail("contact_settle_time", "it needs a contact_speed_max > 0");
+    }
     claw_force_ = p.GetDouble("claw_force", 15.0, 0.0, 1e4, "N");
     // How a push's claw is known to hold the ground (claw_detection). "force": the estimated
     // contact force along the glide exceeds claw_force. "geometry": the claw's lowest point comes
@@ -125,6 +135,7 @@ class EkfEstimator final : public StateEstimator {
 
   void Activate() override {
     initialized_ = false;
+    settled_since_.fill(-1.0);
     locks_.Reset();
     history_count_ = history_next_ = 0;
     terrain_ = initial_terrain_;
@@ -199,8 +210,10 @@ class EkfEstimator final : public StateEstimator {
       claw_changed_[i] = claw_geometry_ && claw_down != claw_down_[i];
       claw_down_[i] = claw_down;
       glide_I_[i] = on_skates_ && !claw_bitten && !locks_.locked(i) ? s_I : Eigen::Vector3d::Zero();
-      contact_now_[i] =
-          !planned_swing && (contact_[i] ? normal > contact_off_ : normal > contact_on_);
+      const bool loaded = !planned_swing && normal > contact_on_;
+      contact_now_[i] = contact_[i] ? !planned_swing && normal > contact_off_
+                                    : loaded && Settled(i, sensors, cf, Jl);
+      if (contact_[i] || !loaded) settled_since_[i] = -1.0;  // timed afresh at each touchdown
     }
 
     ekf_.Predict(sensors.imu.a_IB_B, sensors.imu.w_IB_B, dt, contact_now_, glide_I_);
@@ -293,6 +306,27 @@ class EkfEstimator final : public StateEstimator {
     Eigen::Vector3d v_IB_I{Eigen::Vector3d::Zero()};
     Eigen::Matrix3d R_IB{Eigen::Matrix3d::Identity()};
   };
+
+  // Whether leg i, loaded and not yet in contact, has had its contact point at rest along the
+  // terrain normal for contact_settle_time (always true with contact_speed_max off). Jl: the
+  // leg's contact Jacobian in I, its columns the leg's joints.
+  bool Settled(int i, const SensorFrame& sensors, const ContactFrame& cf,
+               const Eigen::Matrix<double, 3, Eigen::Dynamic, 0, 3, kMaxLegJoints>& Jl) {
+    if (contact_speed_max_ <= 0.0) return true;
+    const RobotLeg& leg = model_->legs()[i];
+    Eigen::Vector3d v_IWi_I =
+        ekf_.v_IB_I() +
+        (ekf_.R_IB() * (sensors.imu.w_IB_B - ekf_.gyro_bias())).cross(cf.p_IWi_I - ekf_.p_IB_I());
+    for (size_t k = 0; k < leg.joints.size(); ++k) {
+      v_IWi_I += Jl.col(static_cast<Eigen::Index>(k)) * sensors.qd[leg.joints[k]];
+    }
+    if (std::abs(terrain_.n_I.dot(v_IWi_I)) >= contact_speed_max_) {
+      settled_since_[i] = -1.0;
+      return false;
+    }
+    if (settled_since_[i] < 0.0) settled_since_[i] = sensors.time;
+    return sensors.time - settled_since_[i] >= contact_settle_time_;
+  }
 
   static LegPhase PhaseOf(const MotionPlan& plan, int leg) {
     return plan.legs.empty() ? LegPhase::kStance : plan.legs[leg].phase;
@@ -441,6 +475,8 @@ class EkfEstimator final : public StateEstimator {
   double gravity_{9.81};
   double attitude_noise_{0.01};
   double contact_on_{40.0}, contact_off_{20.0}, claw_force_{15.0};
+  double contact_speed_max_{0.0}, contact_settle_time_{0.0};  // m/s (0: off), s
+  std::array<double, kMaxLegs> settled_since_{};              // s; -1: moving
   bool claw_geometry_{false}, claw_force_needed_{true};
   double claw_contact_height_{0.0002}, claw_release_height_{0.0006};
   double yaw_noise_{0.0};
