@@ -10,6 +10,7 @@
 #include <optional>
 #include <random>
 #include <thread>
+#include <utility>
 #include <vector>
 
 #include "../support/allocation_counter.h"
@@ -241,54 +242,60 @@ TEST(NoAllocation, ControlLoopSkatingStackWithTheRos2StateTap) {
       true);
 }
 
-TEST(NoAllocation, ControlLoopSkatingStackAdaptedToANewRobot) {
+// The shipped wheel robot's config with `edits` (each text found and replaced, or a failure
+// naming it), its URDF by absolute path.
+std::string WheelConfigText(const std::vector<std::pair<std::string, std::string>>& edits) {
   std::ifstream in(std::string(SKATE_SOURCE_DIR) + "/configs/robots/anymal_b_wheels.xml");
   std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  auto replace = [&](const std::string& from, const std::string& to) {
+  std::vector<std::pair<std::string, std::string>> all = {
+      {"file=\"anymal_b.urdf\"",
+       "file=\"" + std::string(SKATE_SOURCE_DIR) + "/configs/robots/anymal_b.urdf\""}};
+  all.insert(all.end(), edits.begin(), edits.end());
+  for (const auto& [from, to] : all) {
     const size_t at = text.find(from);
-    ASSERT_NE(at, std::string::npos) << from;
-    text.replace(at, from.size(), to);
-  };
-  replace("file=\"anymal_b.urdf\"",
-          "file=\"" + std::string(SKATE_SOURCE_DIR) + "/configs/robots/anymal_b.urdf\"");
-  replace("<planner class=\"skate::SkatingPlanner\">",
-          "<planner class=\"skate::SkatingPlanner\"><param name=\"push_start\" value=\"claw\"/>"
-          "<param name=\"swing_start_height\" value=\"measured\"/>");
-  replace("<controller class=\"skate::VmcController\">",
-          "<controller class=\"skate::VmcController\"><param name=\"force_gain_scale\" "
-          "value=\"1.2\"/><param name=\"torque_gain_scale\" value=\"0.9 1.1 1.0\"/>");
-  const std::string config = std::string(SKATE_BINARY_DIR) + "/no_allocation_adapted.xml";
+    EXPECT_NE(at, std::string::npos) << from;
+    if (at != std::string::npos) text.replace(at, from.size(), to);
+  }
+  return text;
+}
+// Writes a config text into the build tree as `name`.xml; returns its path.
+std::string WriteConfig(const std::string& name, const std::string& text) {
+  const std::string config = std::string(SKATE_BINARY_DIR) + "/" + name + ".xml";
   std::ofstream(config) << text;
+  return config;
+}
+
+TEST(NoAllocation, ControlLoopSkatingStackAdaptedToANewRobot) {
+  const std::string config = WriteConfig(
+      "no_allocation_adapted",
+      WheelConfigText(
+          {{"<planner class=\"skate::SkatingPlanner\">",
+            "<planner class=\"skate::SkatingPlanner\"><param name=\"push_start\" value=\"claw\"/>"
+            "<param name=\"swing_start_height\" value=\"measured\"/>"},
+           {"<controller class=\"skate::VmcController\">",
+            "<controller class=\"skate::VmcController\"><param name=\"force_gain_scale\" "
+            "value=\"1.2\"/><param name=\"torque_gain_scale\" value=\"0.9 1.1 1.0\"/>"}}));
   CheckControlLoopAllocatesNothing(config, JointMode::kTorque);
 }
 
-// Walking on locked skates: the wheel robot with a lock, the walking planner asking every lock,
-// the VMC on the locked rows, the EKF's settled touchdowns (contact_speed_max).
+// Walking on locked skates: the wheel robot with a lock, the walking planner asking every lock
+// in place of the skating planner, the VMC on the locked rows, the EKF's settled touchdowns
+// (contact_speed_max).
 TEST(NoAllocation, ControlLoopWalkingOnLockedWheels) {
-  std::ifstream in(std::string(SKATE_SOURCE_DIR) + "/configs/robots/anymal_b_wheels.xml");
-  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  auto replace = [&](const std::string& from, const std::string& to) {
-    const size_t at = text.find(from);
-    ASSERT_NE(at, std::string::npos) << from;
-    text.replace(at, from.size(), to);
-  };
-  replace("file=\"anymal_b.urdf\"",
-          "file=\"" + std::string(SKATE_SOURCE_DIR) + "/configs/robots/anymal_b.urdf\"");
-  replace("<param name=\"radius\" value=\"0.04\"/>",
-          "<param name=\"radius\" value=\"0.04\"/><param name=\"lock_torque\" value=\"2\"/>");
-  replace("<estimator class=\"skate::EkfEstimator\">",
-          "<estimator class=\"skate::EkfEstimator\"><param name=\"contact_speed_max\" "
-          "value=\"0.05\"/><param name=\"contact_settle_time\" value=\"0.01\"/>");
+  std::string text = WheelConfigText(
+      {{"<param name=\"radius\" value=\"0.04\"/>",
+        "<param name=\"radius\" value=\"0.04\"/><param name=\"lock_torque\" value=\"2\"/>"},
+       {"<estimator class=\"skate::EkfEstimator\">",
+        "<estimator class=\"skate::EkfEstimator\"><param name=\"contact_speed_max\" "
+        "value=\"0.05\"/><param name=\"contact_settle_time\" value=\"0.01\"/>"}});
   const size_t from = text.find("<planner class=\"skate::SkatingPlanner\">");
   const size_t to = text.find("</planner>");
-  ASSERT_NE(from, std::string::npos);
-  ASSERT_NE(to, std::string::npos);
+  ASSERT_TRUE(from != std::string::npos && to != std::string::npos);
   text.replace(from, to + std::string("</planner>").size() - from,
                "<planner class=\"skate::WalkingPlanner\"><param name=\"lock_wheels\" "
                "value=\"true\"/></planner>");
-  const std::string config = std::string(SKATE_BINARY_DIR) + "/no_allocation_locked_walk.xml";
-  std::ofstream(config) << text;
-  CheckControlLoopAllocatesNothing(config, JointMode::kTorque, false, /*skates=*/false);
+  CheckControlLoopAllocatesNothing(WriteConfig("no_allocation_locked_walk", text),
+                                   JointMode::kTorque, false, /*skates=*/false);
 }
 
 TEST(NoAllocation, ControlLoopIceStack) {
