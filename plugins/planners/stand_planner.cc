@@ -10,6 +10,7 @@
 #include "skate/plugin/motion_planner.h"
 #include "skate/plugin/plugin_abi.h"
 #include "skate/plugin/skate_model.h"
+#include "skate/plugin/wheel_lock_tracker.h"
 #include "skate/robot_setup.h"
 
 namespace skate::plugins {
@@ -23,13 +24,7 @@ class StandPlanner final : public MotionPlanner {
     double lowest = 0.0;
     for (const Eigen::Vector3d& p : nominal_p_BWi_) lowest = std::min(lowest, p.z());
     height_ = context.params->GetDouble("height", -lowest, 0.05, 3.0, "m");
-    if (context.params->GetBool("lock_wheels", false)) {
-      if (!context.skate->CanLock()) {
-        context.params->Fail("lock_wheels",
-                             "the skate has no wheel lock (a wheel skate's lock_torque > 0)");
-      }
-      wheel_lock_ = (1u << model.num_legs()) - 1u;
-    }
+    wheel_lock_ = ReadLockWheels(*context.params, *context.skate, model.num_legs());
   }
   void Activate() override { anchored_ = false; }
 

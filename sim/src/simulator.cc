@@ -499,10 +499,9 @@ void Simulator::Step() {
   // holding torque moves towards its bound (locked) or zero at the rate its engage time gives;
   // its motor may apply at most that torque for this step, against the wheel's rotation only
   // (target rate 0).
-  wheel_lock_requested_ = held->wheel_lock;
   for (internal::SkateLink& sl : m.robot.skate_links) {
     if (sl.lock == nullptr) continue;
-    const double target = ((wheel_lock_requested_ >> sl.leg) & 1u) != 0 ? 1.0 : 0.0;
+    const double target = ((held->wheel_lock >> sl.leg) & 1u) != 0 ? 1.0 : 0.0;
     const double rate = dt_ / sl.lock_engage_time;
     sl.lock_level += std::clamp(target - sl.lock_level, -rate, rate);
     sl.lock->setMaxAppliedImpulse(btScalar(sl.lock_level * sl.lock_torque * dt_));

@@ -148,15 +148,13 @@ class VmcController final : public MotionController {
       const LegReference& leg_ref = plan.legs[i];
       contact_of_leg_[i] = -1;
       lambda_m_[i] = 0.0;
-      // On its engaged locks (WheelLockTracker): a foot, not a rolling skate.
-      locked_[i] = locks_.locked(i) && phase == LegPhase::kStance;
       if (phase == LegPhase::kSwing) continue;
       const RobotLeg& leg = model.legs()[i];
       const Eigen::Isometry3d X_IF = model.FramePose(data_, leg.foot_frame);
       const ContactFrame cf = skate_->ComputeContact(X_IF, R_IB, state.terrain, phase);
       p_IWi_I_[i] = cf.p_IWi_I;
       R_CT_[i] = R_CI * cf.R_IT;
-      if (locked_[i]) {
+      if (StandsLocked(i, phase)) {
         skate_->ComputeLockedConstraintRows(R_CT_[i], &rows_[i]);
       } else {
         skate_->ComputeConstraintRows(phase, R_CT_[i], &rows_[i]);
@@ -166,7 +164,7 @@ class VmcController final : public MotionController {
         return UpdateStatus::Fault("too many contacts for the contact-force QP");
       }
       contact_of_leg_[i] = num_contacts++;
-      if (!splits_glide_ || locked_[i]) continue;
+      if (!splits_glide_ || StandsLocked(i, phase)) continue;
       model.LegJacobian(data_, i, p_IWi_I_[i], &J_leg_I_[i]);
       const Eigen::Vector3d s_C = R_CT_[i].col(0);
       Eigen::Vector3d v_BWi_I = state.w_IB_I.cross(p_IWi_I_[i] - state.p_IB_I);
@@ -196,7 +194,7 @@ class VmcController final : public MotionController {
         continue;
       }
       Eigen::Vector3d lambda_C = distribution_.force(contact_of_leg_[i]);
-      if (!splits_glide_ || locked_[i]) {  // the QP's force, whole
+      if (!splits_glide_ || StandsLocked(i, leg_ref.phase)) {  // the QP's force, whole
         model.LegJacobian(data_, i, p_IWi_I_[i], &J_leg_I_[i]);
       } else {  // the glide split of eq. (3); the loop above kept the contact's Jacobian
         const Eigen::Vector3d s_C = R_CT_[i].col(0);
@@ -227,6 +225,11 @@ class VmcController final : public MotionController {
   }
 
  private:
+  // On its engaged locks (WheelLockTracker) in stance: a foot, not a rolling skate.
+  bool StandsLocked(int leg, LegPhase phase) const {
+    return phase == LegPhase::kStance && locks_.locked(leg);
+  }
+
   // Joint position/velocity tracking of the swing reference through DLS IK, with the leg's
   // gravity torques as feed-forward.
   void SwingLeg(int i, const RobotState& state, const Eigen::Isometry3d& X_IB,
@@ -285,7 +288,6 @@ class VmcController final : public MotionController {
   double kp_swing_{150.0}, kd_swing_{4.0};
   bool splits_glide_{true};
   WheelLockTracker locks_;
-  bool locked_[kMaxLegs] = {};  // standing on the locked rows this tick
 };
 
 }  // namespace skate::plugins::vmc

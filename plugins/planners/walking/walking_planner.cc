@@ -17,6 +17,7 @@
 #include "skate/plugin/motion_planner.h"
 #include "skate/plugin/plugin_abi.h"
 #include "skate/plugin/skate_model.h"
+#include "skate/plugin/wheel_lock_tracker.h"
 #include "skate/robot_setup.h"
 
 namespace skate::plugins::walking {
@@ -46,13 +47,7 @@ class WalkingPlanner final : public MotionPlanner {
     margin_ = p.GetDouble("support_margin", 0.03, 0.0, 0.2, "m");
     // Walking on a reconfigurable skate: every leg's wheel locks engaged, so each skate stands
     // like a foot (refused on a skate without a lock).
-    wheel_lock_ = 0;
-    if (p.GetBool("lock_wheels", false)) {
-      if (!skate_->CanLock()) {
-        p.Fail("lock_wheels", "the skate has no wheel lock (a wheel skate's lock_torque > 0)");
-      }
-      wheel_lock_ = (1u << model.num_legs()) - 1u;
-    }
+    wheel_lock_ = ReadLockWheels(p, *skate_, model.num_legs());
     const std::vector<Eigen::Vector3d> nominal = NominalContactPoints(model, *skate_);
     double lowest = 0.0;
     for (int i = 0; i < 4; ++i) {

@@ -10,6 +10,7 @@
 #include <cstdint>
 
 #include "skate/capacities.h"
+#include "skate/config/parameter_reader.h"
 #include "skate/plugin/skate_model.h"
 
 namespace skate {
@@ -59,5 +60,17 @@ class WheelLockTracker {
   std::array<double, kMaxLegs> asked_at_{};  // s, when the plan began asking; -1 not asked
   std::uint32_t locked_{0};
 };
+
+// A planner's `lock_wheels` parameter (default false): the mask asking every one of the
+// `num_legs` legs' locks, or 0. Configure time: refused at the parameter's line on a skate
+// without a lock.
+inline std::uint32_t ReadLockWheels(const ParameterReader& params, const SkateModel& skate,
+                                    int num_legs) {
+  if (!params.GetBool("lock_wheels", false)) return 0;
+  if (!skate.CanLock()) {
+    params.Fail("lock_wheels", "the skate has no wheel lock (a wheel skate's lock_torque > 0)");
+  }
+  return (1u << std::clamp(num_legs, 0, kMaxLegs)) - 1u;
+}
 
 }  // namespace skate

@@ -219,8 +219,6 @@ class Simulator {
   void SetCommand(const JointCommand& command);
   // One physics step of dt().
   void Step();
-  // Whether the command the drives hold now asks leg `leg`'s wheel locks to engage.
-  bool wheel_lock_requested(int leg) const { return ((wheel_lock_requested_ >> leg) & 1u) != 0; }
 
   // What the robot's sensors read now (skate/sim/sensor_model.h: noisy, biased, quantised,
   // `latency_steps` old); `control_step` is the lockstep step k. `frame` should be sized for
@@ -257,7 +255,6 @@ class Simulator {
   VelocityMonitor velocity_monitor_;
   std::int64_t non_finite_commands_{0};
   bool started_{false};
-  std::uint32_t wheel_lock_requested_{0};  // bit i: leg i, as the held command asks
 
   std::unique_ptr<SensorModel> sensors_;
   SensorTruth sensor_truth_;  // workspace
